@@ -31,6 +31,7 @@ add_library(impact_engine STATIC
   predict_velocities.cpp
   detect_contacts.cpp
   contact_geometry.cpp
+  mortar.cpp
   body_contact.cpp
   solve_contacts.cpp
   advance_positions.cpp

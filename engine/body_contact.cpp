@@ -11,6 +11,7 @@
 #include "boundary_extraction.hpp"
 #include "candidate_search.hpp"
 #include "contact_geometry.hpp"
+#include "mortar.hpp"
 
 namespace impact {
 namespace {
@@ -40,6 +41,13 @@ constexpr double kCovered = 0.99;
 // surface: an edge or a corner of the body (a box's edge: 45 degrees), not a
 // faceted smooth surface (a cylinder of 24 facets: 3.75 degrees).
 constexpr double kSmooth = 0.9;
+
+// BodyContactSearch::MortarCache: a slave facet's mortar integrals are
+// recomputed once the facets' corners have slid along it by this fraction
+// of its size since they were integrated (the weights move by about as
+// much: a 0.5% staleness of the load distribution while surfaces slide; none
+// while they only press).
+constexpr double kMortarSlide = 5e-3;
 
 // True when the closest point lies on an edge or a vertex of the facet that
 // is a sharp feature of the master surface. Such a contact is left to the
@@ -91,6 +99,19 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
         }
       }
       mean_edge[b] = edges > 0 ? sum / edges : 0.0;
+      // The facets around each node (for the mortar supports).
+      std::vector<int> start(body.node_count + 1, 0), list;
+      for (const auto& f : s.surface.facets)
+        for (int i = 0; i < broadphase::facet_size(f); ++i) ++start[f[i] + 1];
+      for (int i = 0; i < body.node_count; ++i) start[i + 1] += start[i];
+      list.resize(start[body.node_count]);
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (int fi = 0; fi < s.surface.facet_count(); ++fi) {
+        const auto& f = s.surface.facets[fi];
+        for (int i = 0; i < broadphase::facet_size(f); ++i) list[fill[f[i]]++] = fi;
+      }
+      facet_start_.push_back(std::move(start));
+      node_facets_.push_back(std::move(list));
       surfaces.push_back(std::move(s));
       bodies_.push_back(b);
     }
@@ -107,6 +128,7 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
     pairs_.push_back({p, other, first, true, c.penalty});
   }
   if (pairs_.empty()) return;
+  mortar_cache_.resize(pairs_.size());
   // Candidates are sought on the predicted positions within 0.2 of the
   // smallest facet edge: the exact test is the predicted gap below; a node
   // more than half an edge behind a facet is on its far side, not in contact.
@@ -264,6 +286,7 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
         found_[g] = best.gap + dt * u.dot(best.normal) < 0;
       }
     });
+    if (!pd.second && pd.slave != pd.master) mortar_weights(m, static_cast<int>(&pd - pairs_.data()), cands, group);
     // In node order (deterministic): the first pass marks its slaves in contact.
     for (int g = 0; g < groups; ++g) {
       if (!found_[g]) continue;
@@ -271,6 +294,167 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
       out.push_back(best_[g]);
     }
   }
+}
+
+// The slave node's support: the facets around it that face the contact
+// (outward normal within 60 degrees of -n); a box edge's side facets are not
+// part of the face it presses with. Each must be covered by facing master
+// facets for the mortar integrals to hold the node's whole support; a node
+// at the rim of the contact (its support partly off the master), or with
+// more than kMaxMasters weights, keeps its closest point's N_i.
+void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
+                                       const std::vector<broadphase::Candidate>& cands,
+                                       const std::vector<std::size_t>& group) {
+  constexpr double kSupportFacing = -0.5;
+  const PairDirection& pd = pairs_[pair_direction];
+  const auto& s = m.state;
+  const int ks = static_cast<int>(std::find(bodies_.begin(), bodies_.end(), pd.slave) - bodies_.begin());
+  const Body& sb = m.bodies[pd.slave];
+  const Body& mb = m.bodies[pd.master];
+  const auto& ssurf = search_->surface(pd.slave);
+  const auto& msurf = search_->surface(pd.master);
+  const auto& start = facet_start_[ks];
+  const auto& around = node_facets_[ks];
+  const int groups = static_cast<int>(group.size()) - 1;
+  std::vector<int> group_of(sb.node_count, -1);
+  for (int g = 0; g < groups; ++g) group_of[cands[group[g]].slave_node] = g;
+  auto corners_of = [&](const broadphase::Facet& f, int nf, Vec3* c) {
+    for (int i = 0; i < nf; ++i) c[i] = s.x[sb.first_node + f[i]];
+  };
+  auto facing = [&](int fi, const Vec3& n) {
+    const auto& f = ssurf.facets[fi];
+    const int nf = broadphase::facet_size(f);
+    Vec3 c[4];
+    corners_of(f, nf, c);
+    const Vec3 a = facet_area_vector(c, nf);
+    return a.dot(n) < kSupportFacing * a.norm();
+  };
+  // The facets the active slaves' supports need, in facet order.
+  std::vector<int> slot_of(ssurf.facet_count(), -1);
+  std::vector<int> needed;
+  for (int g = 0; g < groups; ++g) {
+    if (!found_[g]) continue;
+    const int ln = cands[group[g]].slave_node;
+    for (int k = start[ln]; k < start[ln + 1]; ++k)
+      if (slot_of[around[k]] < 0 && facing(around[k], best_[g].normal)) slot_of[around[k]] = 0;
+  }
+  for (int fi = 0; fi < ssurf.facet_count(); ++fi)
+    if (slot_of[fi] == 0) {
+      slot_of[fi] = static_cast<int>(needed.size());
+      needed.push_back(fi);
+    }
+  auto& cache = mortar_cache_.at(pair_direction);
+  cache.resize(ssurf.facets.size());
+  std::vector<const MortarFacet*> integrals(needed.size());
+  const bool radial = m.dimension == Dimension::axisymmetric;
+  // Each facet against the candidate master facets of its corners (the
+  // cached integrals while they hold).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, needed.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<int> facets;
+    std::vector<MortarMaster> masters;
+    std::vector<Vec3> offsets;
+    for (std::size_t j = r.begin(); j < r.end(); ++j) {
+      const auto& f = ssurf.facets[needed[j]];
+      const int nf = broadphase::facet_size(f);
+      facets.clear();
+      for (int i = 0; i < nf; ++i) {
+        const int g = group_of[f[i]];
+        if (g < 0) continue;
+        for (std::size_t k = group[g]; k < group[g + 1]; ++k) facets.push_back(cands[k].master_facet);
+      }
+      std::sort(facets.begin(), facets.end());
+      facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
+      Vec3 c[4];
+      corners_of(f, nf, c);
+      offsets.clear();
+      for (int i = 0; i < nf; ++i) offsets.push_back(c[i] - c[0]);
+      for (int mf : facets) {
+        const auto& F = msurf.facets[mf];
+        for (int i = 0; i < broadphase::facet_size(F); ++i) offsets.push_back(s.x[mb.first_node + F[i]] - c[0]);
+      }
+      MortarCache& entry = cache[needed[j]];
+      integrals[j] = &entry.integrals;
+      if (entry.valid && entry.masters == facets && entry.offsets.size() == offsets.size()) {
+        const Vec3 n = facet_normal(c, nf);
+        const double size = nf == 2 ? (c[1] - c[0]).norm() : std::sqrt(facet_area_vector(c, nf).norm());
+        double slid = 0;
+        for (std::size_t i = 0; i < offsets.size(); ++i) {
+          const Vec3 d = offsets[i] - entry.offsets[i];
+          slid = std::max(slid, (d - d.dot(n) * n).norm());
+        }
+        if (slid <= kMortarSlide * size) continue;
+      }
+      masters.clear();
+      for (int mf : facets) {
+        const auto& F = msurf.facets[mf];
+        MortarMaster mm;
+        mm.corners = broadphase::facet_size(F);
+        for (int i = 0; i < mm.corners; ++i) {
+          mm.node[i] = mb.first_node + F[i];
+          mm.x[i] = s.x[mm.node[i]];
+        }
+        masters.push_back(mm);
+      }
+      integrate_mortar_facet(std::span<const Vec3>(c, nf), masters, radial, entry.integrals);
+      entry.valid = true;
+      entry.masters = facets;
+      entry.offsets = offsets;
+    }
+  });
+  // Each active slave's weights: kappa_j = sum_F int psi_s N_j / sum_F int psi_s.
+  tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
+    for (int g = r.begin(); g < r.end(); ++g) {
+      if (!found_[g]) continue;
+      ContactPoint& cp = best_[g];
+      const int ln = cands[group[g]].slave_node;
+      std::array<int, 2 * MortarFacet::kMaxNodes> node;
+      std::array<double, 2 * MortarFacet::kMaxNodes> w;
+      int count = 0, support = 0;
+      double total = 0;
+      bool complete = true;
+      for (int k = start[ln]; k < start[ln + 1] && complete; ++k) {
+        const int fi = around[k];
+        if (!facing(fi, cp.normal)) continue;
+        const MortarFacet& mf = *integrals[slot_of[fi]];
+        complete = mf.complete();
+        ++support;
+        const auto& f = ssurf.facets[fi];
+        int corner = 0;
+        while (f[corner] != ln) ++corner;
+        for (int j = 0; j < mf.count && complete; ++j) {
+          int at = 0;
+          while (at < count && node[at] != mf.node[j]) ++at;
+          if (at == count) {
+            if (count == static_cast<int>(node.size())) {
+              complete = false;
+              break;
+            }
+            node[count] = mf.node[j];
+            w[count++] = 0;
+          }
+          w[at] += mf.integral[corner][j];
+          total += mf.integral[corner][j];
+        }
+      }
+      if (!complete || support == 0 || !(total > 0)) continue;
+      // Weights below 1e-9 of the whole are quadrature round-off (on
+      // matching meshes every weight but the facing node's is ~1e-16).
+      int kept = 0;
+      double sum = 0;
+      for (int j = 0; j < count; ++j)
+        if (std::abs(w[j]) > 1e-9 * total) {
+          node[kept] = node[j];
+          w[kept++] = w[j];
+          sum += w[j];
+        }
+      if (kept == 0 || kept > kMaxMasters) continue;
+      cp.masters = kept;
+      for (int j = 0; j < kept; ++j) {
+        cp.master_node[j] = node[j];
+        cp.N[j] = w[j] / sum;
+      }
+    }
+  });
 }
 
 }  // namespace impact

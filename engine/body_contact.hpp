@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "boundary_extraction.hpp"
+#include "candidate.hpp"
+#include "mortar.hpp"
 #include "model.hpp"
 #include "stages.hpp"
 
@@ -70,12 +72,29 @@ class BodyContactSearch {
     bool penalty = false;
   };
   void detect_pairs(const Model& m, double dt, bool penalty, std::vector<ContactPoint>& out);
+  // The first pass's mortar weights (mortar.hpp) in place of the closest
+  // point's N_i, for its active slaves whose support the master covers.
+  void mortar_weights(const Model& m, int pair_direction, const std::vector<broadphase::Candidate>& cands,
+                      const std::vector<std::size_t>& group);
+  // A slave facet's mortar integrals, kept while its candidate master
+  // facets stay the same and no corner (its own or theirs) has moved along
+  // the facet by more than kMortarSlide of its size relative to its first
+  // corner.
+  struct MortarCache {
+    bool valid = false;
+    std::vector<int> masters;  // the candidate master facets, sorted
+    std::vector<Vec3> offsets; // the corners relative to the slave facet's first, when integrated
+    MortarFacet integrals;
+  };
+  std::vector<std::vector<MortarCache>> mortar_cache_;  // per entry of pairs_, per slave facet
   bool any_penalty_ = false, any_bipotential_ = false;
   std::unique_ptr<broadphase::CandidateSearch> search_;
   std::vector<PairDirection> pairs_;
   std::vector<int> bodies_;                 // bodies with a surface
   std::vector<std::vector<Vec3>> predicted_;  // per body in bodies_, local node ids
   std::vector<std::vector<Vec3>> node_normals_;  // per body in bodies_, at x^n
+  // Per body in bodies_: the facets around each surface node (local ids), CSR.
+  std::vector<std::vector<int>> facet_start_, node_facets_;
   double margin_ = 0;                       // candidate search margin (m)
   double depth_limit_ = 0;                  // deeper than this behind a facet: not its contact
   std::vector<char> first_pass_active_;     // local slave nodes of the last first pass in contact

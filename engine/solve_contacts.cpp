@@ -220,9 +220,9 @@ struct RigidView {
   // weights c_i at arms r_i (C = sum c_i, R = sum c_i r_i):
   // C^2 / M 1 - [R]x I^-1 [R]x.
   bool add_flexibility(const ContactPoint& cp, Mat3& W) const {
-    int bodies[5];
-    double C[5];
-    Vec3 R[5];
+    int bodies[1 + kMaxMasters];
+    double C[1 + kMaxMasters];
+    Vec3 R[1 + kMaxMasters];
     int nb = 0;
     auto add = [&](int node, double c) {
       const int b = m.rigid_of_node[node];
@@ -289,7 +289,7 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   auto active = [&](std::size_t k) { return anisotropic[k] || W[k] > 0; };
   // An impulse change d at contact k: +d on the slave, -N_i d on the masters.
   std::vector<int> nodes;
-  nodes.reserve(cps.size() * 5);
+  nodes.reserve(cps.size() * 5);  // most contacts: a slave and up to 4 masters
   for (const ContactPoint& cp : cps) {
     nodes.push_back(cp.node);
     for (int i = 0; i < cp.masters; ++i) nodes.push_back(cp.master_node[i]);
@@ -299,7 +299,7 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   auto slot = [&](int node) {
     return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), node) - nodes.begin());
   };
-  std::vector<std::array<int, 5>> slots(cps.size());
+  std::vector<std::array<int, 1 + kMaxMasters>> slots(cps.size());
   for (std::size_t k = 0; k < cps.size(); ++k) {
     slots[k][0] = slot(cps[k].node);
     for (int i = 0; i < cps[k].masters; ++i) slots[k][1 + i] = slot(cps[k].master_node[i]);
@@ -360,7 +360,7 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   int colours = 0;
   for (std::size_t k = 0; k < cps.size(); ++k) {
     if (!active(k)) continue;
-    int res[5], nres = 0;
+    int res[1 + kMaxMasters], nres = 0;
     auto resource = [&](int node, int sl) {
       const int b = m.rigid_of_node[node];
       const int id = b >= 0 ? rigid_base + b : sl;

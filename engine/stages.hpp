@@ -44,9 +44,14 @@ void apply_loads(Model& m);
 // Keeps v^{n-1/2} in v_old.
 void predict_velocities(Model& m, const StepTimes& st);
 
+// The most master nodes one contact holds (a mortar row, mortar.hpp).
+inline constexpr int kMaxMasters = 16;
+
 // One active contact: a slave node against an analytic surface (masters = 0)
-// or against a master facet of a body (its 2 to 4 nodes and the shape
-// functions N_i of the closest point).
+// or against the master surface of a body: the nodes of the facet holding
+// its closest point and their shape functions N_i there (node to surface),
+// or its mortar weights kappa_i over the master nodes its support faces
+// (mortar.hpp); the relative velocity is u = v_s - sum_i N_i v_i.
 struct ContactPoint {
   int pair = 0;
   int node = 0;
@@ -54,8 +59,8 @@ struct ContactPoint {
   double gap = 0;               // g^n
   Vec3 surface_velocity = Vec3::Zero();
   int masters = 0;
-  std::array<int, 4> master_node{};
-  std::array<double, 4> N{};
+  std::array<int, kMaxMasters> master_node{};
+  std::array<double, kMaxMasters> N{};
 };
 
 // Node-against-analytic-surface contacts whose predicted gap
