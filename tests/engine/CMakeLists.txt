@@ -9,6 +9,7 @@ target_compile_definitions(test_cli PRIVATE IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DI
 impact_add_test(test_analytic_surface test_analytic_surface.cpp impact_scene)
 impact_add_test(test_boundary_conditions test_boundary_conditions.cpp impact_engine)
 impact_add_test(test_contact_geometry test_contact_geometry.cpp impact_engine)
+impact_add_test(test_mortar test_mortar.cpp impact_engine)
 impact_add_test(test_mesh_readers test_mesh_readers.cpp impact_mesh_readers
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
 target_compile_definitions(test_mesh_readers PRIVATE
