@@ -48,6 +48,12 @@ constexpr double kSmooth = 0.9;
 // much: a 0.5% staleness of the load distribution while surfaces slide; none
 // while they only press).
 constexpr double kMortarSlide = 5e-3;
+// Mortar weights below this fraction of the whole are quadrature round-off
+// (on matching meshes every weight but the facing node's is ~1e-16).
+// Dropping real ones costs the patch test: at 1e-3 the nodal pressures
+// spread 200.1..200.6 MPa, at 1e-2 196.9..202.9 (the solve is 10-25%
+// cheaper with fewer masters).
+constexpr double kMortarDrop = 1e-9;
 
 // True when the closest point lies on an edge or a vertex of the facet that
 // is a sharp feature of the master surface. Such a contact is left to the
@@ -437,12 +443,10 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
         }
       }
       if (!complete || support == 0 || !(total > 0)) continue;
-      // Weights below 1e-9 of the whole are quadrature round-off (on
-      // matching meshes every weight but the facing node's is ~1e-16).
       int kept = 0;
       double sum = 0;
       for (int j = 0; j < count; ++j)
-        if (std::abs(w[j]) > 1e-9 * total) {
+        if (std::abs(w[j]) > kMortarDrop * total) {
           node[kept] = node[j];
           w[kept++] = w[j];
           sum += w[j];
