@@ -29,6 +29,8 @@ materials::Material make_material(const MaterialDef& d) {
     // stress: compute_internal_forces skips them).
     if (d.model == "rigid") return materials::Elastic({d.density, 1.0, 0.0});
     if (d.model == "elastic") return materials::Elastic({d.density, d.young, d.poisson});
+    if (d.model == "linear_elastic")
+      return materials::LinearElastic({d.density, d.young, d.poisson});
     if (d.model == "neo_hookean") return materials::NeoHookean({d.density, d.young, d.poisson});
     if (d.model == "mooney_rivlin")
       return materials::MooneyRivlin({d.density, d.c10, d.c01, d.bulk});

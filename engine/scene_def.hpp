@@ -63,7 +63,8 @@ struct EosDef {
 
 struct MaterialDef {
   std::string name;
-  // elastic | neo_hookean | mooney_rivlin | ogden | j2_plasticity | johnson_cook
+  // elastic | linear_elastic | neo_hookean | mooney_rivlin | ogden | j2_plasticity
+  // | johnson_cook | rigid
   std::string model;
   double density = 0;
   double young = 0;

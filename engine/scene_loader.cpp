@@ -36,8 +36,9 @@ using yaml::Value;
 const Names kRootKeys{"title",     "dimension", "thickness",           "end_time",
                       "time_step", "gravity",   "bulk_viscosity",      "materials",
                       "bodies",    "contacts",  "boundary_conditions", "output"};
-const Names kModels{"elastic", "neo_hookean",   "mooney_rivlin",
-                    "ogden",   "j2_plasticity", "johnson_cook", "rigid"};
+// linear_elastic: an addition to SCENE.md's list (README.md).
+const Names kModels{"elastic", "linear_elastic", "neo_hookean",  "mooney_rivlin",
+                    "ogden",   "j2_plasticity",  "johnson_cook", "rigid"};
 const Names kModelsLater{};
 // Every generator's keys: an error next to mesh.file.
 const Names kGeneratorKeys{"size", "cells", "origin", "radius", "length", "axis", "half"};
@@ -260,6 +261,7 @@ struct ModelKeys {
 };
 const std::vector<ModelKeys> kModelKeys{
     {"elastic", {"model", "density", "young", "poisson"}},
+    {"linear_elastic", {"model", "density", "young", "poisson"}},
     {"neo_hookean", {"model", "density", "young", "poisson"}},
     {"mooney_rivlin", {"model", "density", "c10", "c01", "bulk"}},
     {"ogden", {"model", "density", "mu", "alpha", "bulk"}},
@@ -297,7 +299,8 @@ std::string models_with_key(std::string_view key, std::string_view model) {
   return with.empty() ? std::string() : yaml::join(with);
 }
 
-// density, young, poisson (elastic, neo_hookean, j2_plasticity, johnson_cook).
+// density, young, poisson (elastic, linear_elastic, neo_hookean, j2_plasticity,
+// johnson_cook).
 void read_elastic_constants(MaterialDef& mat, const Map& m) {
   mat.density = m.get("density").positive();
   mat.young = m.get("young").positive();
@@ -339,7 +342,8 @@ void SceneReader::read_materials(const Value& v) {
 
     if (mat.model == "rigid") {
       mat.density = m.get("density").positive();
-    } else if (mat.model == "elastic" || mat.model == "neo_hookean") {
+    } else if (mat.model == "elastic" || mat.model == "linear_elastic" ||
+               mat.model == "neo_hookean") {
       // neo_hookean: mu, lambda of E and nu.
       read_elastic_constants(mat, m);
     } else if (mat.model == "j2_plasticity") {

@@ -4,6 +4,7 @@ add_library(impact_materials STATIC
   parameters.cpp
   sym_eigen.cpp
   elastic.cpp
+  linear_elastic.cpp
   plasticity.cpp
   eos.cpp
   neo_hookean.cpp

@@ -81,6 +81,36 @@ class Elastic {
   double rho_ = 0, lambda_ = 0, mu_ = 0;
 };
 
+// Small-strain (linear) isotropic elasticity: sigma = lambda tr(eps) I +
+// 2 mu eps, eps = sym(F) - I, taken as the Cauchy stress. NOT objective: a
+// rigid rotation R gives eps = sym(R) - I != 0, a spurious stress second
+// order in the angle (2 (lambda + mu)(cos t - 1) in the plane of a rotation
+// by t); for problems whose rotations are as small as their strains, where
+// it is the law of the classical closed forms (Hertz). Not hyperelastic at
+// finite strain either (details in linear_elastic.cpp).
+struct LinearElasticParams {
+  double density = 0, young = 0, poisson = 0;
+};
+class LinearElastic {
+ public:
+  explicit LinearElastic(const LinearElasticParams& p);
+  double density() const { return rho_; }
+  int state_size() const { return 0; }
+  double lame_lambda() const { return lambda_; }
+  double shear_modulus() const { return mu_; }
+  double bulk_modulus() const { return lambda_ + 2.0 / 3.0 * mu_; }
+  // sqrt((lambda + 2 mu) / rho0): the dilatational wave speed at F = I (m/s).
+  double reference_wave_speed() const;
+  void update(const PointSpan& pts) const;
+  // W = mu eps:eps + lambda/2 (tr eps)^2 per unit reference volume (J/m^3),
+  // for checks: dW/dF = sigma exactly; the engine's work of sigma equals it
+  // to first order in the strain (linear_elastic.cpp). NaN when det F <= 0.
+  double strain_energy_density(const Mat3& F) const;
+
+ private:
+  double rho_ = 0, lambda_ = 0, mu_ = 0;
+};
+
 // Compressible neo-Hookean: W = mu/2 (I1bar - 3) + kappa/2 (J - 1)^2 with
 // I1bar = J^(-2/3) tr(F F^T); mu and kappa from young and poisson.
 struct NeoHookeanParams {

@@ -14,7 +14,8 @@
 
 namespace impact::materials {
 
-using Material = std::variant<Elastic, NeoHookean, MooneyRivlin, Ogden, J2Plasticity, JohnsonCook>;
+using Material = std::variant<Elastic, LinearElastic, NeoHookean, MooneyRivlin, Ogden, J2Plasticity,
+                              JohnsonCook>;
 
 inline double density(const Material& m) {
   return std::visit([](const auto& x) { return x.density(); }, m);

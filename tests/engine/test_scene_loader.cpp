@@ -969,6 +969,55 @@ const std::string kOgden = R"(  steel:
     bulk: 2.0e9
 )";
 
+// The eos of a plastic model (README.md, contract additions).
+const std::string kEos = "    eos: {model: mie_gruneisen, c0: 3940, s: 1.49, gamma0: 2.0}\n";
+
+// linear_elastic (an addition to SCENE.md, README.md): the keys and ranges
+// of elastic, and its own name in every message.
+const std::string kLinear = R"(  steel:
+    model: linear_elastic
+    density: 2800
+    young: 48.0e9
+    poisson: 0.2
+)";
+
+TEST_F(SceneLoader, LinearElasticReadsTheKeysOfElastic) {
+  const MaterialDef m = load_scene(write(with_material(kLinear))).materials.at(0);
+  EXPECT_EQ(m.model, "linear_elastic");
+  EXPECT_DOUBLE_EQ(m.density, 2800);
+  EXPECT_DOUBLE_EQ(m.young, 48.0e9);
+  EXPECT_DOUBLE_EQ(m.poisson, 0.2);
+  // Chosen by --set on an elastic scene, as the Hertz tests do.
+  const SceneDef set = load_scene(write(kMinimal), {"materials.steel.model=linear_elastic"});
+  EXPECT_EQ(set.materials.at(0).model, "linear_elastic");
+
+  const std::string nu = with_material(replaced(kLinear, "poisson: 0.2", "poisson: 0.5"));
+  EXPECT_ERROR(error_of(nu), at(line_with(nu, "poisson")) + "materials.steel.poisson: ",
+               "must be in (-1, 0.5), got 0.5");
+  const std::string rho = with_material(replaced(kLinear, "density: 2800", "density: 0"));
+  EXPECT_ERROR(error_of(rho), at(line_with(rho, "density")) + "materials.steel.density: ",
+               "must be > 0, got 0");
+  const std::string young = with_material(replaced(kLinear, "young: 48.0e9", "young: -1"));
+  EXPECT_ERROR(error_of(young), at(line_with(young, "young")) + "materials.steel.young: ",
+               "must be > 0, got -1");
+  const std::string no_young = with_material(replaced(kLinear, "    young: 48.0e9\n", ""));
+  EXPECT_ERROR(error_of(no_young), at(line_with(no_young, "steel:")) + "materials.steel.young: ",
+               "missing required key for model: linear_elastic");
+  const std::string yield = with_material(kLinear + "    yield: 4.0e8\n");
+  EXPECT_ERROR(error_of(yield), at(line_with(yield, "yield")) + "materials.steel.yield: ",
+               "not a key of model 'linear_elastic' (it is a key of j2_plasticity; "
+               "linear_elastic takes: density, young, poisson)");
+  const std::string typo = with_material(replaced(kLinear, "poisson: 0.2", "poison: 0.2"));
+  EXPECT_ERROR(error_of(typo), at(line_with(typo, "poison")) + "materials.steel.poison: ",
+               "unknown key for model: linear_elastic (did you mean 'poisson'?)");
+  const std::string eos = with_material(kLinear + kEos);
+  EXPECT_ERROR(error_of(eos), at(line_with(eos, "eos:")) + "materials.steel.eos: ",
+               "model 'linear_elastic' cannot take an eos");
+  const std::string spelled = with_material(replaced(kLinear, "linear_elastic", "linear_elastc"));
+  EXPECT_ERROR(error_of(spelled), at(line_with(spelled, "model:")) + "materials.steel.model: ",
+               "unknown model 'linear_elastc' (did you mean 'linear_elastic'?)");
+}
+
 TEST_F(SceneLoader, J2PlasticityReadsItsKeys) {
   const SceneDef s = load_scene(write(with_material(kJ2)));
   ASSERT_EQ(s.materials.size(), 1u);
@@ -1077,9 +1126,6 @@ TEST_F(SceneLoader, JohnsonCookRefusesOutOfRangeValues) {
                at(line_with(cold, "melt_temperature")) + "materials.steel.melt_temperature: ",
                "must be above room_temperature (293.15, the default), got 250");
 }
-
-// The eos of a plastic model (README.md, contract additions).
-const std::string kEos = "    eos: {model: mie_gruneisen, c0: 3940, s: 1.49, gamma0: 2.0}\n";
 
 TEST_F(SceneLoader, EosReadsItsKeysOnBothPlasticModels) {
   const MaterialDef j2 = load_scene(write(with_material(kJ2 + kEos))).materials.at(0);
@@ -1222,7 +1268,8 @@ TEST_F(SceneLoader, AKeyOfAnotherModelIsNamedAsSuch) {
   const std::string ogden_young = with_material(replaced(kOgden, "bulk: 2.0e9", "young: 1.0e6"));
   EXPECT_ERROR(error_of(ogden_young),
                at(line_with(ogden_young, "young")) + "materials.steel.young: ",
-               "not a key of model 'ogden' (it is a key of elastic, neo_hookean, j2_plasticity, "
+               "not a key of model 'ogden' (it is a key of elastic, linear_elastic, neo_hookean, "
+               "j2_plasticity, "
                "johnson_cook");
   const std::string j2_bulk = with_material(replaced(kJ2, "hardening: 100.0e6", "bulk: 1.0e9"));
   EXPECT_ERROR(error_of(j2_bulk), at(line_with(j2_bulk, "bulk")) + "materials.steel.bulk: ",

@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "material_model.hpp"
@@ -24,12 +25,24 @@ constexpr double kRhoSteel = 7850, kESteel = 210e9, kNuSteel = 0.3;
 constexpr double kRhoRubber = 1100, kERubber = 10e6, kNuRubber = 0.45;
 
 Material steel_elastic() { return Elastic({kRhoSteel, kESteel, kNuSteel}); }
+Material steel_linear() { return LinearElastic({kRhoSteel, kESteel, kNuSteel}); }
 Material steel_neo_hookean() { return NeoHookean({kRhoSteel, kESteel, kNuSteel}); }
 Material rubber_neo_hookean() { return NeoHookean({kRhoRubber, kERubber, kNuRubber}); }
 
+// The objective hyperelastic models (Hencky, neo-Hookean).
 std::vector<Material> all_materials() {
   return {steel_elastic(), steel_neo_hookean(), rubber_neo_hookean(),
           Elastic({kRhoRubber, kERubber, kNuRubber})};
+}
+
+// With the small-strain LinearElastic, which is neither objective nor
+// hyperelastic at finite strain: for the tests that hold for any model
+// (spans, F = I, inversion, determinism); its own tests are below.
+std::vector<Material> every_model() {
+  std::vector<Material> m = all_materials();
+  m.push_back(steel_linear());
+  m.push_back(LinearElastic({kRhoRubber, kERubber, kNuRubber}));
+  return m;
 }
 
 struct Lame {
@@ -37,6 +50,7 @@ struct Lame {
 };
 Lame lame_of(const Material& m) {
   if (const auto* e = std::get_if<Elastic>(&m)) return {e->lame_lambda(), e->shear_modulus()};
+  if (const auto* e = std::get_if<LinearElastic>(&m)) return {e->lame_lambda(), e->shear_modulus()};
   const auto& n = std::get<NeoHookean>(m);
   return {n.bulk_modulus() - 2.0 / 3.0 * n.shear_modulus(), n.shear_modulus()};
 }
@@ -129,6 +143,7 @@ void check_rejections() {
 
 TEST(Parameters, ConstructorsRejectBadValues) {
   check_rejections<Elastic, ElasticParams>();
+  check_rejections<LinearElastic, LinearElasticParams>();
   check_rejections<NeoHookean, NeoHookeanParams>();
 }
 
@@ -144,20 +159,27 @@ TEST(Parameters, ModuliFromYoungAndPoisson) {
   EXPECT_EQ(density(Material(e)), kRhoSteel);
   EXPECT_EQ(state_size(Material(e)), 0);
   EXPECT_EQ(state_size(Material(n)), 0);
+  // LinearElastic: the same constants as Elastic, bitwise (detail::lame).
+  const LinearElastic l({kRhoSteel, kESteel, kNuSteel});
+  EXPECT_EQ(l.lame_lambda(), e.lame_lambda());
+  EXPECT_EQ(l.shear_modulus(), e.shear_modulus());
+  EXPECT_EQ(l.reference_wave_speed(), e.reference_wave_speed());
+  EXPECT_EQ(density(Material(l)), kRhoSteel);
+  EXPECT_EQ(state_size(Material(l)), 0);
 }
 
 TEST(Update, RejectsSpansOfDifferentSizes) {
   Mat3 f[2] = {Mat3::Identity(), Mat3::Identity()};
   Vec6 s[1];
   double c[2];
-  for (const Material& m : all_materials())
+  for (const Material& m : every_model())
     EXPECT_THROW(update(m, PointSpan{f, s, c, {}, 0}), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------- F = I, rotations
 
 TEST(Stress, ZeroAtIdentity) {
-  for (const Material& m : all_materials()) {
+  for (const Material& m : every_model()) {
     const Result r = evaluate(m, Mat3::Identity());
     // Exact: H = F - I = 0, so every stress term is a product with zero.
     EXPECT_EQ(r.sigma, Mat3::Zero());
@@ -404,7 +426,7 @@ TEST(Inversion, NonPositiveJacobianGivesNaN) {
   crushed(2, 2) = -0.2;
   Mat3 bad_input = Mat3::Identity();
   bad_input(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  for (const Material& m : all_materials()) {
+  for (const Material& m : every_model()) {
     for (const Mat3& F : {reflect, flat, crushed, bad_input}) {
       const Result r = evaluate(m, F);
       EXPECT_TRUE(r.sigma.array().isNaN().all()) << r.sigma;
@@ -425,7 +447,7 @@ TEST(Update, BlockPositionDoesNotChangeTheResult) {
   inverted(0, 0) = -1;
   F.push_back(inverted);
   const std::size_t n = F.size();
-  for (const Material& m : all_materials()) {
+  for (const Material& m : every_model()) {
     std::vector<Vec6> s(n);
     std::vector<double> c(n);
     update(m, PointSpan{F, s, c, {}, 0});
@@ -447,14 +469,15 @@ TEST(Update, BlockPositionDoesNotChangeTheResult) {
 }
 
 TEST(Update, ElasticIgnoresThePreviousStress) {
-  // Hyperelastic: the new stress depends on F only.
-  const Material m = steel_elastic();
-  Mat3 f[1] = {deformations()[0]};
-  Vec6 s[1];
-  s[0].setConstant(1e30);
-  double c[1];
-  update(m, PointSpan{f, s, c, {}, 1e-6});
-  EXPECT_EQ(from_voigt(s[0]), cauchy(m, f[0]));
+  // Hyperelastic (and LinearElastic): the new stress depends on F only.
+  for (const Material& m : {steel_elastic(), steel_linear()}) {
+    Mat3 f[1] = {deformations()[0]};
+    Vec6 s[1];
+    s[0].setConstant(1e30);
+    double c[1];
+    update(m, PointSpan{f, s, c, {}, 1e-6});
+    EXPECT_EQ(from_voigt(s[0]), cauchy(m, f[0]));
+  }
 }
 
 // ---------------------------------------------------------------- wave speed
@@ -527,7 +550,7 @@ Acoustic sampled_wave_speed(const Material& m, const Mat3& F) {
 TEST(WaveSpeed, AcousticTensorCheckAtIdentity) {
   // Validates the sampling itself: at F = I the fastest wave is the
   // dilatational one. FD of P with step 1e-6 is accurate to ~1e-9 relative.
-  for (const Material& m : all_materials()) {
+  for (const Material& m : every_model()) {
     const Acoustic a = sampled_wave_speed(m, Mat3::Identity());
     EXPECT_NEAR(a.c_max, reference_wave_speed(m), 1e-7 * reference_wave_speed(m));
   }
@@ -569,6 +592,190 @@ TEST(WaveSpeed, NaiveEstimateIsUnsafeInCompression) {
     EXPECT_LT(naive, 0.9 * exact);                     // 0.54 at s = 0.5, 0.81 at s = 0.8
     EXPECT_GE(evaluate(e, F).c, exact * (1 - 1e-12));  // the bound is safe (rounding only)
   }
+}
+
+// ---------------------------------------------------------------- LinearElastic
+
+// A finite strain, well outside the small-strain range (10% to 30%).
+TEST(LinearElastic, ExactLinearResponseAtFiniteStrain) {
+  const LinearElastic m({kRhoSteel, kESteel, kNuSteel});
+  const Lame l{m.lame_lambda(), m.shear_modulus()};
+  // Uniaxial strain: sigma_xx = (lambda + 2 mu) e, sigma_yy = sigma_zz =
+  // lambda e, no shear. F(0, 0) - 1 = e exactly for these e (Sterbenz), so
+  // only the products round: 2 ulps of the modulus times e (1e-15).
+  for (double e : {-0.3, -0.1, 0.1, 0.3}) {
+    Mat3 F = Mat3::Identity();
+    F(0, 0) += e;
+    const Mat3 sigma = cauchy(m, F);
+    const double sxx = (l.lambda + 2 * l.mu) * e;
+    EXPECT_NEAR(sigma(0, 0), sxx, 1e-15 * std::abs(sxx));
+    EXPECT_NEAR(sigma(1, 1), l.lambda * e, 1e-15 * std::abs(sxx));
+    EXPECT_NEAR(sigma(2, 2), l.lambda * e, 1e-15 * std::abs(sxx));
+    EXPECT_EQ(sigma(0, 1), 0.0);
+    EXPECT_EQ(sigma(1, 2), 0.0);
+    EXPECT_EQ(sigma(0, 2), 0.0);
+    // W = 1/2 sigma : eps = (lambda + 2 mu) e^2 / 2, to the same rounding.
+    EXPECT_NEAR(m.strain_energy_density(F), 0.5 * sxx * e, 1e-15 * std::abs(sxx * e));
+  }
+  // Any F, symmetric or not (the large deformations of the other tests):
+  // sigma = C : sym(F - I). Measured identical to the reference (the same
+  // operations); 1e-15 allows a compiler's reordering of the sums.
+  for (const Mat3& F : deformations()) {
+    const Mat3 lin = linear_stress(l, small_strain(F));
+    EXPECT_LT((cauchy(m, F) - lin).norm(), 1e-15 * lin.norm()) << F;
+  }
+}
+
+TEST(LinearElastic, MatchesHenckyToSecondOrderAtSmallStrain) {
+  // Hencky is sigma = C : eps + O(eps^2) (elastic.cpp), so the relative
+  // difference of the two models is O(eps): below kSmallTol at eps =
+  // 1e-6 (the bound of the SmallStrain tests, same reason), and falling by
+  // 10 when the strain falls by 10 (0.5% for the O(eps^2) part, as
+  // SmallStrain.ErrorIsSecondOrder).
+  Mat3 dir;
+  dir << 1, 0.3, -0.2,  //
+      0.3, -0.5, 0.1,   //
+      -0.2, 0.1, 0.7;
+  for (const auto& [rho, E, nu] :
+       {std::tuple{kRhoSteel, kESteel, kNuSteel}, std::tuple{kRhoRubber, kERubber, kNuRubber}}) {
+    const Material lin = LinearElastic({rho, E, nu}), hencky = Elastic({rho, E, nu});
+    auto difference = [&](double e) {
+      const Mat3 F = Mat3::Identity() + e * dir;
+      const Mat3 a = cauchy(lin, F);
+      return (a - cauchy(hencky, F)).norm() / a.norm();
+    };
+    EXPECT_LT(difference(kSmall), kSmallTol);
+    EXPECT_NEAR(difference(1e-6) / difference(1e-7), 10, 0.05);
+    // Same wave speed at F = I, bitwise (the same expression).
+    EXPECT_EQ(evaluate(lin, Mat3::Identity()).c, reference_wave_speed(hencky));
+  }
+}
+
+TEST(LinearElastic, NotObjectiveRigidRotationGivesSecondOrderStress) {
+  // The documented limitation: F = R about z by t gives eps = diag(cos t - 1,
+  // cos t - 1, 0) (the off-diagonal -sin t, +sin t cancel in sym), so
+  // sigma_xx = sigma_yy = 2 (lambda + mu)(cos t - 1), sigma_zz = 2 lambda
+  // (cos t - 1), no shear. R is written out so that its off-diagonal
+  // entries are exactly opposite; cos t - 1 is then exact (Sterbenz) and
+  // the stress rounds at 1e-15.
+  const LinearElastic m({kRhoSteel, kESteel, kNuSteel});
+  const double lam = m.lame_lambda(), mu = m.shear_modulus();
+  for (double t : {1e-3, 0.1, 0.5}) {
+    const double c = std::cos(t), s = std::sin(t);
+    Mat3 R;
+    R << c, -s, 0,  //
+        s, c, 0,    //
+        0, 0, 1;
+    const Mat3 sigma = cauchy(m, R);
+    const double sxx = 2 * (lam + mu) * (c - 1);
+    EXPECT_NEAR(sigma(0, 0), sxx, 1e-15 * std::abs(sxx));
+    EXPECT_NEAR(sigma(1, 1), sxx, 1e-15 * std::abs(sxx));
+    EXPECT_NEAR(sigma(2, 2), 2 * lam * (c - 1), 1e-15 * std::abs(sxx));
+    EXPECT_EQ(sigma(0, 1), 0.0);
+    // Second order: about (lambda + mu) t^2, 2e5 Pa for steel at 1 mrad,
+    // the stress of a 1e-6 strain.
+    EXPECT_NEAR(sxx, -(lam + mu) * t * t, 0.1 * (lam + mu) * t * t);
+  }
+}
+
+TEST(LinearElastic, EnergyDerivativeIsTheStress) {
+  // dW/dF = C : sym(F - I) = sigma, exactly (W is quadratic in F, so the
+  // central difference has no truncation error; the cancellation error is
+  // ~1e-16 W / step, W / sigma ~ 0.1 here, so ~1e-11 of sigma with step
+  // 1e-6: 1e-9 is a 100x margin).
+  const Material m = steel_linear();
+  for (const Mat3& F : deformations()) {
+    const Mat3 P = piola_from_energy(m, F, 1e-6);
+    const Mat3 sigma = cauchy(m, F);
+    EXPECT_LT((P - sigma).norm(), 1e-9 * sigma.norm()) << F;
+  }
+}
+
+// The engine's work of the stress along F(t) = I + t H, t from 0 to 1,
+// per unit reference volume: int P : H dt with P = J sigma F^-T, the first
+// Piola stress of the Cauchy stress (what the nodal forces' work is at the
+// point). Gauss-Legendre, 5 points on each of 20 intervals: the integrand is
+// smooth (rational in t), so the rule is exact to rounding here.
+double engine_work(const Material& m, const Mat3& H) {
+  const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                       0.9061798459386640};
+  const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                       0.4786286704993665, 0.2369268850561891};
+  const int n = 20;
+  double work = 0;
+  for (int k = 0; k < n; ++k)
+    for (int q = 0; q < 5; ++q) {
+      const double t = (k + 0.5 + 0.5 * x[q]) / n;
+      const Mat3 F = Mat3::Identity() + t * H;
+      const Mat3 P = F.determinant() * cauchy(m, F) * F.inverse().transpose();
+      work += 0.5 * w[q] / n * (P.array() * H.array()).sum();
+    }
+  return work;
+}
+
+TEST(LinearElastic, EngineWorkIsTheEnergyToFirstOrder) {
+  const Material m = steel_linear();
+  const Lame l = lame_of(m);
+  // Uniaxial strain along an axis: P_xx = J sigma_xx / F_xx = sigma_xx, so
+  // the work is W exactly, at any strain (rounding and quadrature: 1e-13).
+  for (double e : {-0.2, 0.2}) {
+    Mat3 H = Mat3::Zero();
+    H(0, 0) = e;
+    const double W = strain_energy_density(m, Mat3::Identity() + H);
+    EXPECT_NEAR(engine_work(m, H), W, 1e-13 * W);
+  }
+  // Any other path: W (1 + 2/3 (tr H - sigma:H^2 / sigma:H) + O(|H|^2))
+  // (linear_elastic.cpp). The first-order term (1e-4 to 2e-2 here) is
+  // checked against the measured difference, the remainder bounded by
+  // |H|^2 (|H| the Frobenius norm, |H|^2 ~ 3e-6 and 3e-4): measured up to
+  // 0.17 |H|^2 on these paths, so a 6x margin, and a wrong first-order
+  // term would miss by more than the bound.
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (double size : {1e-3, 1e-2}) {
+    for (int k = 0; k < 10; ++k) {
+      Mat3 H;
+      for (int i = 0; i < 9; ++i) H(i / 3, i % 3) = size * u(gen);
+      const double W = strain_energy_density(m, Mat3::Identity() + H);
+      const Mat3 s1 = linear_stress(l, small_strain(Mat3::Identity() + H));
+      const double sH = (s1.array() * H.array()).sum();
+      const double sH2 = (s1.array() * (H * H).array()).sum();
+      const double first = 2.0 / 3.0 * (H.trace() - sH2 / sH);
+      const double relative = engine_work(m, H) / W - 1;
+      EXPECT_NEAR(relative, first, H.squaredNorm());
+    }
+  }
+}
+
+TEST(LinearElastic, WaveSpeedBoundsTheFastestWave) {
+  const Material m = steel_linear();
+  const Lame l = lame_of(m);
+  const double m11 = l.lambda + 2 * l.mu;
+  // Uniaxial strain along x, stretch s: exact. Tension: the longitudinal
+  // wave along x, rho c^2 = (lambda + 2 mu) s, rho = rho0 / s; compression:
+  // the one along y, rho c^2 = lambda + 2 mu (linear_elastic.cpp). A few
+  // roundings: 1e-15.
+  for (double s : {0.7, 1.3}) {
+    const Mat3 F = Eigen::Vector3d(s, 1, 1).asDiagonal();
+    const double exact = std::sqrt(m11 * s * std::max(s, 1.0) / kRhoSteel);
+    EXPECT_NEAR(evaluate(m, F).c, exact, 1e-15 * exact);
+    const Acoustic a = sampled_wave_speed(m, F);
+    EXPECT_NEAR(a.c_max, exact, 1e-7 * exact);  // the sampled tensor agrees (FD tangent)
+  }
+  // The large deformations: safe (at least the fastest sampled wave, 1e-7
+  // for the FD tangent), and not far above it: measured 1.00 to 1.19 (the
+  // Gershgorin bound on s_max and n.F n <= s_max are loose for the sheared
+  // and rotated states), so 1.3: fails a change that makes it loose.
+  for (const Mat3& F : deformations()) {
+    const Acoustic a = sampled_wave_speed(m, F);
+    const double c = evaluate(m, F).c;
+    EXPECT_GE(c, a.c_max * (1 - 1e-7)) << F;
+    EXPECT_LE(c, 1.3 * a.c_max) << F;
+  }
+  // A rigid rotation: b - I and J - 1 are zero to rounding, so the speed is
+  // the reference one to 1e-14, though the stress is not zero.
+  const Mat3 R = rotation({1, 2, 3}, 0.8);
+  EXPECT_NEAR(evaluate(m, R).c, reference_wave_speed(m), 1e-14 * reference_wave_speed(m));
 }
 
 // ---------------------------------------------------------------- the eigen-solver
