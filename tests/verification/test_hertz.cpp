@@ -23,41 +23,71 @@
 // the last contact (39 us; 3D 41 us) and with the sphere flying off.
 //
 // Axisymmetric (half disc, quad4, the demo demos/hertz/hertz_axisymmetric.yaml),
-// measured against 10.70 kN and 40.3 us (per-step peak, 1 us window, duration):
+// measured against 10.70 kN and 40.3 us (per-step peak, 1 us window, duration),
+// `model: elastic` (Hencky):
 //   radial  40: 11.41 kN (+6.7%), 11.41 (+6.6%), 38.94 us (-3.4%)
 //   radial  60: 11.18 kN (+4.5%), 11.17 (+4.4%), 39.05 us (-3.1%)
 //   radial  80: 11.33 kN (+5.9%), 11.32 (+5.8%), 38.95 us (-3.3%)
 //   radial 100: 11.26 kN (+5.2%), radial 120: 11.30 (+5.6%), radial 160: 11.30 (+5.6%),
 //   all 38.95..38.98 us (-3.3%).
-// The peak is converged (radial 120 and 160 agree to 0.04%) at +5.6%, not a
-// mesh effect; below that it moves by +-1% with the mesh as a ring of nodes
-// does or does not join the contact just before the peak (radial 60: rings
-// join at 0.37, 1.6, 4.3, 8.5 and 17.7 us, the last one 2 us before the
-// peak). Nothing else in the run moves it (radial 60): no hourglass control
-// 11.19 kN, stiffness hourglass 11.16, no bulk viscosity 11.18, cfl 0.5
-// 11.18, zero initial gap 11.18. What does is the strain: Hertz is linear
-// elasticity, the engine's elastic model is finite-strain (Hencky, sigma =
-// tau / J), and under the contact the peak pressure 3 F / (2 pi a^2) = 3.7 GPa
-// against the bulk modulus 26.7 GPa is a ~10% volume change. The FE
-// force-approach curve stiffens: F / (4/3 E* sqrt(R) delta^1.5) = 1.11 at
-// the peak (delta the centre of mass's approach, 132.3 um against Hertz's
-// 137.1), so the pulse is higher and shorter. With less strain (a/R ~
-// v^0.4) the gap closes, against Hertz scaled (F ~ v^1.2, t_c ~ v^-0.2):
-// 3 m/s, radial 120: +2.5% and -1.8%; 1 m/s, radial 160: +2.2% and -1.0%
-// (both at ~5 nodes across the contact radius, where the mesh alone moves
-// the peak by +-1%). Another finite-strain law gives another answer:
-// neo-Hookean, radial 100, 10 m/s: +4.2%, -2.5%. So no honest measure of
-// this case's peak is within the 5% of the linear Hertz value:
+// `model: linear_elastic` (Hooke's law, sigma = lambda tr(eps) I + 2 mu eps,
+// eps = sym(F) - I: the law of Hertz's theory), the same meshes:
+//   radial  40: 11.34 kN (+5.9%), 11.33 (+5.9%), 39.14 us (-2.9%)
+//   radial  60: 11.17 kN (+4.4%), 11.17 (+4.3%), 39.18 us (-2.8%)
+//   radial  80: 11.26 kN (+5.2%), 11.24 (+5.1%), 39.10 us (-3.0%)
+//   radial 120: 11.23 kN (+4.9%), 11.22 (+4.9%), 39.11 us (-2.9%)
+//   radial 160: 11.23 kN (+4.9%), 11.22 (+4.8%), 39.12 us (-2.9%)
+// (energy error below 7e-6, restitution 0.997..0.9996 on all of them).
+// The peak is converged (radial 120 and 160 agree to 0.04%, either law),
+// not a mesh effect; below that it moves by +-1% with the mesh as a ring of
+// nodes does or does not join the contact just before the peak (radial 60:
+// rings join at 0.37, 1.6, 4.3, 8.5 and 17.7 us, the last one 2 us before
+// the peak). Nothing else in the run moves it (radial 60, Hencky): no
+// hourglass control 11.19 kN, stiffness hourglass 11.16, no bulk viscosity
+// 11.18, cfl 0.5 11.18, zero initial gap 11.18. The FE force-approach curve
+// is stiffer than Hertz's: F / (4/3 E* sqrt(R) delta^1.5) = 1.11 at the
+// peak (Hencky; delta the centre of mass's approach, 132.3 um against
+// Hertz's 137.1), so the pulse is higher and shorter.
+// The finite-strain law is a small part of that. Under the contact the peak
+// pressure 3 F / (2 pi a^2) = 3.7 GPa against the bulk modulus 26.7 GPa is
+// a ~10% volume change, where Hencky (sigma = tau / J) and Hooke differ;
+// but the linear law lowers the converged peak only from +5.6% to +4.8%
+// (and the duration from -3.3% to -2.9%). Another finite-strain law gives
+// another answer: neo-Hookean, radial 100, 10 m/s: +4.2%, -2.5%. What
+// remains scales with the contact size a/R ~ v^0.4, against Hertz scaled
+// (F ~ v^1.2, t_c ~ v^-0.2): 3 m/s, radial 120 (Hencky): +2.5% and -1.8%;
+// 1 m/s, radial 160: +2.2% and -1.0% (Hencky), +2.0% and -0.9%
+// (linear_elastic) (both speeds at ~5 nodes across the contact radius,
+// where the mesh alone moves the peak by +-1%): +4.8% / +2.0% = 2.4 between
+// 10 and 1 m/s, against 10^0.4 = 2.5. Its cause is not identified here.
+// Not the sphere's shape: the exact sphere instead of Hertz's paraboloid
+// (Sneddon, Int. J. Eng. Sci. 3 (1965) 47, a rigid sphere on a half-space:
+// the same gap function) changes the closed-form peak by -0.08%. Two
+// effects of the size a/R that the linear law leaves in: the ball is not a
+// half-space (Hertz's approach contains the half-space's far field, the
+// Boussinesq surface displacement F (1 - nu^2) / (pi E r), Johnson,
+// Contact Mechanics, 1985, Sec. 3.2; in the free ball the contact force is
+// balanced by the ball's own inertia within ~R, and F / (pi E* R) is 5% of
+// the approach at the peak, the order of the stiffening: the FE force at
+// its approach is Hertz's at a 1.11^(2/3) = 7% larger approach), and the
+// engine's finite-deformation kinematics (equilibrium and contact on the
+// deformed shape; strain p0 / E* = 2 a / (pi R) = 7%). So no honest measure
+// of this case's peak is within the 5% of the linear Hertz value on
+// every mesh, with either law:
 // DISABLED_AxisymmetricPeakForce keeps that bound, on three meshes so that
-// a lucky one cannot pass it. The duration is within 5% on every mesh from
-// radial 30 to 160 (-3.1..-3.6%); the enabled test checks it, the rebound
-// and the energy balance, and holds the peak to a regression band.
+// a lucky one cannot pass it, for both laws (it fails at radial 40 and 80
+// with both; radial 60, +4.3..4.4%, passes by mesh luck). The duration is
+// within 5% on every mesh (Hencky -3.1..-3.6% from radial 30 to 160,
+// linear_elastic -2.8..-3.0% from 40 to 160); the enabled tests check it,
+// the rebound and the energy balance, and hold the peak to a regression
+// band.
 //
 // 3D (full sphere, hex8, cubed-sphere O-grid), measured:
 //   radial  8: 9.07 kN (-15.2%), 47.98 us (+19.1%)
 //   radial 12: 12.32 kN (+15.1%), 41.13 us (+2.1%)
 //   radial 16: 11.59 kN (+8.3%), 39.53 us (-1.9%)
 //   radial 20: 10.58 kN (-1.1%), 40.92 us (+1.5%)   <- the CI mesh
+//              (linear_elastic: 10.45 kN (-2.3%), 41.33 us (+2.6%), 1 us window)
 //   radial 24: 11.42 kN (+6.7%), 40.27 us (-0.1%)
 //   radial 28: 11.37 kN (+6.3%), 39.48 us (-2.0%)
 // The surface node spacing at the pole is pi R / (4k) = 0.79 mm at radial
@@ -243,17 +273,43 @@ TEST(Hertz, AxisymmetricDurationReboundAndEnergy) {
   EXPECT_LT(r.peak_window, 1.08 * kHertzForce);
 }
 
-// The bound on the peak force. Fails: the FE peak (1 us window) is
-// +6.6%, +4.4%, +5.8% at radial 40, 60, 80 and converges to +5.6% (radial
-// 120, 160), the finite-strain model against the linear Hertz solution (file
-// comment). The durations pass (-3.4%, -3.1%, -3.3%).
-// Run with --gtest_also_run_disabled_tests (about 10 s).
+// The same with `model: linear_elastic`, the law of Hertz's theory: the
+// material of the comparison, not of the glass (file comment), and the one
+// run of the law through the whole engine. It is not hyperelastic at
+// finite strain (materials/linear_elastic.cpp), so a strain cycle could
+// make or lose energy; the restitution says it does not measurably here:
+// e = 0.9986 at radial 60, Hencky's (the rest stays in vibration), held by
+// check_common's e > 0.99; the energy error 2.4e-6.
+TEST(Hertz, AxisymmetricLinearElastic) {
+  const HertzResult r = run_hertz(kAxisymmetric, 1, {"materials.glass.model=linear_elastic"});
+  check_common(r, 0.99);
+  // The 5% on the duration (measured -2.8% here, -2.8..-3.0% from
+  // radial 40 to 160).
+  EXPECT_NEAR(r.duration(), kHertzDuration, 0.05 * kHertzDuration);
+  EXPECT_NEAR(r.peak_window, r.peak, 0.005 * r.peak);  // as the Hencky test
+  // A regression band around the measured +4.3% (converged +4.8%, +-1%
+  // with the mesh), as the Hencky test: not the bound.
+  EXPECT_GT(r.peak_window, 1.02 * kHertzForce);
+  EXPECT_LT(r.peak_window, 1.08 * kHertzForce);
+}
+
+// The bound on the peak force, with both laws. Fails: the FE peak
+// (1 us window) is +6.6%, +4.4%, +5.8% at radial 40, 60, 80 with Hencky
+// (converged +5.6%) and +5.9%, +4.3%, +5.1% with linear_elastic (converged
+// +4.8%): the FE contact is stiffer than Hertz's by an effect of the
+// contact size a/R that the linear law does not remove (file comment). The
+// durations pass (-3.4%, -3.1%, -3.3%; -2.9%, -2.8%, -3.0%).
+// Run with --gtest_also_run_disabled_tests (about 17 s: Hencky 11, linear 6).
 TEST(Hertz, DISABLED_AxisymmetricPeakForce) {
-  for (int n : {40, 60, 80}) {
-    const HertzResult r = run_hertz(kAxisymmetric, 1, radial(n));
-    ASSERT_EQ(r.status, "completed") << r.diagnostic;
-    EXPECT_NEAR(r.peak_window, kHertzForce, 0.05 * kHertzForce) << "radial " << n;
-    EXPECT_NEAR(r.duration(), kHertzDuration, 0.05 * kHertzDuration) << "radial " << n;
+  for (const char* model : {"elastic", "linear_elastic"}) {
+    for (int n : {40, 60, 80}) {
+      std::vector<std::string> sets = radial(n);
+      sets.push_back(std::string("materials.glass.model=") + model);
+      const HertzResult r = run_hertz(kAxisymmetric, 1, sets);
+      ASSERT_EQ(r.status, "completed") << r.diagnostic;
+      EXPECT_NEAR(r.peak_window, kHertzForce, 0.05 * kHertzForce) << model << ", radial " << n;
+      EXPECT_NEAR(r.duration(), kHertzDuration, 0.05 * kHertzDuration) << model << ", radial " << n;
+    }
   }
 }
 
