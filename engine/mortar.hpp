@@ -35,8 +35,8 @@
 namespace impact {
 
 struct MortarMaster {
-  std::array<Vec3, 4> x;     // corners (2 for a segment, 3 or 4 in 3D)
-  std::array<int, 4> node;   // their node ids
+  std::array<Vec3, 4> x{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // corners (2 for a segment, 3 or 4 in 3D)
+  std::array<int, 4> node{-1, -1, -1, -1};  // their node ids
   int corners = 0;
 };
 

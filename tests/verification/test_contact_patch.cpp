@@ -185,8 +185,9 @@ Measured run(Kind kind, const char* method, std::vector<std::string> sets, doubl
 // 1%.
 void check_uniform(const Measured& m, Kind kind, const char* method, double band = 0.01) {
   for (const Patch* p : {&m.lower, &m.upper}) {
-    if (kind == Kind::axisymmetric)  // the file comment: measured within 6.6%
+    if (kind == Kind::axisymmetric) {  // the file comment: measured within 6.6%
       EXPECT_NEAR(p->axis, m.exact, 0.10 * m.exact) << method;
+    }
     EXPECT_NEAR(p->mean, m.exact, 0.01 * m.exact) << name(kind) << ", " << method;
     EXPECT_NEAR(p->lo, m.exact, band * m.exact) << name(kind) << ", " << method;
     EXPECT_NEAR(p->hi, m.exact, band * m.exact) << name(kind) << ", " << method;
