@@ -34,15 +34,17 @@
 
 namespace impact::materials {
 
-Elastic::Elastic(const ElasticParams& p) {
-  detail::check_elastic_constants("Elastic", p.density, p.young, p.poisson);
-  const detail::Lame l = detail::lame(p.young, p.poisson);
-  rho_ = p.density;
+IsotropicElasticity::IsotropicElasticity(const char* model, double density, double young, double poisson) {
+  detail::check_elastic_constants(model, density, young, poisson);
+  const detail::Lame l = detail::lame(young, poisson);
+  rho_ = density;
   lambda_ = l.lambda;
   mu_ = l.mu;
 }
 
-double Elastic::reference_wave_speed() const { return std::sqrt((lambda_ + 2.0 * mu_) / rho_); }
+double IsotropicElasticity::reference_wave_speed() const { return std::sqrt((lambda_ + 2.0 * mu_) / rho_); }
+
+Elastic::Elastic(const ElasticParams& p) : IsotropicElasticity("Elastic", p.density, p.young, p.poisson) {}
 
 void Elastic::update(const PointSpan& pts) const {
   detail::for_each_stretch(

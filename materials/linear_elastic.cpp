@@ -74,17 +74,8 @@ SmallStrain small_strain(const Mat3& F) {
 
 }  // namespace
 
-LinearElastic::LinearElastic(const LinearElasticParams& p) {
-  detail::check_elastic_constants("LinearElastic", p.density, p.young, p.poisson);
-  const detail::Lame l = detail::lame(p.young, p.poisson);
-  rho_ = p.density;
-  lambda_ = l.lambda;
-  mu_ = l.mu;
-}
-
-double LinearElastic::reference_wave_speed() const {
-  return std::sqrt((lambda_ + 2.0 * mu_) / rho_);
-}
+LinearElastic::LinearElastic(const LinearElasticParams& p)
+    : IsotropicElasticity("LinearElastic", p.density, p.young, p.poisson) {}
 
 // Point by point (no eigen-solve). detail::for_each_point is not used: it
 // hands its kernel the left stretch only, and the law needs F itself.

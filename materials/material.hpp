@@ -56,15 +56,11 @@ struct PointSpan {
   std::span<const PointWork> work = {};
 };
 
-// Isotropic elasticity, objective under large rotation: Hencky (logarithmic)
-// strain with Kirchhoff stress tau = lambda tr(h) I + 2 mu h, h = 1/2 ln(F F^T),
-// sigma = tau / J. Reduces to linear elasticity for small strains.
-struct ElasticParams {
-  double density = 0, young = 0, poisson = 0;
-};
-class Elastic {
+// The constants of isotropic elasticity (Lame's, from young and poisson,
+// checked with the model's name in the message) and what the two elastic
+// laws below share.
+class IsotropicElasticity {
  public:
-  explicit Elastic(const ElasticParams& p);
   double density() const { return rho_; }
   int state_size() const { return 0; }
   double lame_lambda() const { return lambda_; }
@@ -72,13 +68,25 @@ class Elastic {
   double bulk_modulus() const { return lambda_ + 2.0 / 3.0 * mu_; }
   // sqrt((lambda + 2 mu) / rho0): the dilatational wave speed at F = I (m/s).
   double reference_wave_speed() const;
+
+ protected:
+  IsotropicElasticity(const char* model, double density, double young, double poisson);
+  double rho_ = 0, lambda_ = 0, mu_ = 0;
+};
+
+// Isotropic elasticity, objective under large rotation: Hencky (logarithmic)
+// strain with Kirchhoff stress tau = lambda tr(h) I + 2 mu h, h = 1/2 ln(F F^T),
+// sigma = tau / J. Reduces to linear elasticity for small strains.
+struct ElasticParams {
+  double density = 0, young = 0, poisson = 0;
+};
+class Elastic : public IsotropicElasticity {
+ public:
+  explicit Elastic(const ElasticParams& p);
   void update(const PointSpan& pts) const;
   // Stored energy per unit reference volume (J/m^3), for checks.
   // W = mu h:h + lambda/2 (tr h)^2; NaN when det F <= 0.
   double strain_energy_density(const Mat3& F) const;
-
- private:
-  double rho_ = 0, lambda_ = 0, mu_ = 0;
 };
 
 // Small-strain (linear) isotropic elasticity: sigma = lambda tr(eps) I +
@@ -91,24 +99,14 @@ class Elastic {
 struct LinearElasticParams {
   double density = 0, young = 0, poisson = 0;
 };
-class LinearElastic {
+class LinearElastic : public IsotropicElasticity {
  public:
   explicit LinearElastic(const LinearElasticParams& p);
-  double density() const { return rho_; }
-  int state_size() const { return 0; }
-  double lame_lambda() const { return lambda_; }
-  double shear_modulus() const { return mu_; }
-  double bulk_modulus() const { return lambda_ + 2.0 / 3.0 * mu_; }
-  // sqrt((lambda + 2 mu) / rho0): the dilatational wave speed at F = I (m/s).
-  double reference_wave_speed() const;
   void update(const PointSpan& pts) const;
   // W = mu eps:eps + lambda/2 (tr eps)^2 per unit reference volume (J/m^3),
   // for checks: dW/dF = sigma exactly; the engine's work of sigma equals it
   // to first order in the strain (linear_elastic.cpp). NaN when det F <= 0.
   double strain_energy_density(const Mat3& F) const;
-
- private:
-  double rho_ = 0, lambda_ = 0, mu_ = 0;
 };
 
 // Compressible neo-Hookean: W = mu/2 (I1bar - 3) + kappa/2 (J - 1)^2 with
