@@ -172,6 +172,7 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     search_->update(bodies_[k], xp);
   }
   node_normals_.resize(bodies_.size());
+  facet_areas_.resize(bodies_.size());
   // Outward normals of the surface nodes at x^n (area-weighted facet
   // normals), to tell which facet a node on an edge or corner of the other
   // body really faces.
@@ -179,11 +180,15 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     const Body& b = m.bodies[bodies_[k]];
     auto& nn = node_normals_[k];
     nn.assign(b.node_count, Vec3::Zero());
-    for (const auto& f : search_->surface(bodies_[k]).facets) {
+    const auto& facets = search_->surface(bodies_[k]).facets;
+    auto& areas = facet_areas_[k];
+    areas.resize(facets.size());
+    for (std::size_t fi = 0; fi < facets.size(); ++fi) {
+      const auto& f = facets[fi];
       const int nf = broadphase::facet_size(f);
       Vec3 c[4];
       for (int i = 0; i < nf; ++i) c[i] = s.x[b.first_node + f[i]];
-      const Vec3 a = facet_area_vector(c, nf);
+      const Vec3 a = areas[fi] = facet_area_vector(c, nf);
       for (int i = 0; i < nf; ++i) nn[f[i]] += a;
     }
     for (Vec3& v : nn)
@@ -327,14 +332,8 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
   auto corners_of = [&](const broadphase::Facet& f, int nf, Vec3* c) {
     for (int i = 0; i < nf; ++i) c[i] = s.x[sb.first_node + f[i]];
   };
-  auto facing = [&](int fi, const Vec3& n) {
-    const auto& f = ssurf.facets[fi];
-    const int nf = broadphase::facet_size(f);
-    Vec3 c[4];
-    corners_of(f, nf, c);
-    const Vec3 a = facet_area_vector(c, nf);
-    return a.dot(n) < kSupportFacing * a.norm();
-  };
+  const auto& areas = facet_areas_[ks];
+  auto facing = [&](int fi, const Vec3& n) { return areas[fi].dot(n) < kSupportFacing * areas[fi].norm(); };
   // The facets the active slaves' supports need, in facet order.
   std::vector<int> slot_of(ssurf.facet_count(), -1);
   std::vector<int> needed;
@@ -381,8 +380,9 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
       MortarCache& entry = cache[needed[j]];
       integrals[j] = &entry.integrals;
       if (entry.valid && entry.masters == facets && entry.offsets.size() == offsets.size()) {
-        const Vec3 n = facet_normal(c, nf);
-        const double size = nf == 2 ? (c[1] - c[0]).norm() : std::sqrt(facet_area_vector(c, nf).norm());
+        const Vec3& a = areas[needed[j]];
+        const Vec3 n = a.normalized();
+        const double size = nf == 2 ? a.norm() : std::sqrt(a.norm());  // a segment's area vector: its length
         double slid = 0;
         for (std::size_t i = 0; i < offsets.size(); ++i) {
           const Vec3 d = offsets[i] - entry.offsets[i];

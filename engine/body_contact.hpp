@@ -6,7 +6,9 @@
 // the facets of B and those of B on the facets of A. The first pass takes
 // the finer surface's nodes as slaves; the second skips the facets whose
 // nodes are all in contact from the first (there it would repeat the same
-// constraint, and redundant constraints stall the Gauss-Seidel solve).
+// constraint, and redundant constraints stall the Gauss-Seidel solve). The
+// first pass's slaves whose facets the master covers take mortar weights
+// (mortar.hpp) in place of the closest point's N_i.
 #pragma once
 
 #include <memory>
@@ -14,6 +16,7 @@
 
 #include "boundary_extraction.hpp"
 #include "candidate.hpp"
+#include "contact_geometry.hpp"
 #include "mortar.hpp"
 #include "model.hpp"
 #include "stages.hpp"
@@ -33,19 +36,6 @@ inline broadphase::VolumeType boundary_type(ElementType t) {
     case ElementType::tri3: return broadphase::VolumeType::tri3;
   }
   return broadphase::VolumeType::hex8;
-}
-
-// A facet's outward area vector at its centre (the orientation conventions
-// of contact_geometry.hpp): a segment's (t.y, -t.x) (its length; per unit
-// depth), a triangle's and a quad's by the right-hand rule on the corner loop
-// (the quad's from its diagonals).
-inline Vec3 facet_area_vector(const Vec3* c, int n) {
-  if (n == 2) {
-    const Vec3 t = c[1] - c[0];
-    return Vec3(t.y(), -t.x(), 0);
-  }
-  if (n == 3) return 0.5 * (c[1] - c[0]).cross(c[2] - c[0]);
-  return 0.5 * (c[2] - c[0]).cross(c[3] - c[1]);
 }
 
 class BodyContactSearch {
@@ -93,6 +83,7 @@ class BodyContactSearch {
   std::vector<int> bodies_;                 // bodies with a surface
   std::vector<std::vector<Vec3>> predicted_;  // per body in bodies_, local node ids
   std::vector<std::vector<Vec3>> node_normals_;  // per body in bodies_, at x^n
+  std::vector<std::vector<Vec3>> facet_areas_;   // per body in bodies_, per facet: its area vector at x^n
   // Per body in bodies_: the facets around each surface node (local ids), CSR.
   std::vector<std::vector<int>> facet_start_, node_facets_;
   double margin_ = 0;                       // candidate search margin (m)

@@ -1,5 +1,7 @@
 #include "mortar.hpp"
 
+#include "contact_geometry.hpp"
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -122,7 +124,7 @@ void integrate_segment(std::span<const Vec3> slave, std::span<const MortarMaster
   const double L = (b - a).norm();
   if (!(L > 0)) return;
   const Vec3 e = (b - a) / L;
-  const Vec3 n(e.y(), -e.x(), 0);
+  const Vec3 n = facet_area_vector(slave.data(), 2) / L;
   auto measure = [&](double s) { return radial ? (a + s * e).x() : 1.0; };
   // Dual coefficients with the (radial) measure, 3-point Gauss (exact).
   Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
@@ -136,9 +138,9 @@ void integrate_segment(std::span<const Vec3> slave, std::span<const MortarMaster
   if (!(out.area > 0)) return;
   const Eigen::Matrix2d A = dual_coefficients<2>(M);
   for (const MortarMaster& mf : masters) {
-    const Vec3 t = mf.x[1] - mf.x[0];
-    const double lm = t.norm();
-    if (!(lm > 0) || Vec3(t.y(), -t.x(), 0).dot(n) > kFacing * lm) continue;
+    const Vec3 am = facet_area_vector(mf.x.data(), 2);
+    const double lm = am.norm();
+    if (!(lm > 0) || am.dot(n) > kFacing * lm) continue;
     const double s0 = (mf.x[0] - a).dot(e), s1 = (mf.x[1] - a).dot(e);
     const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(L, std::max(s0, s1));
     if (!(hi > lo)) continue;
@@ -166,8 +168,7 @@ void integrate_polygon(std::span<const Vec3> slave, std::span<const MortarMaster
   Vec3 c[4];
   Vec3 o = Vec3::Zero();
   for (int i = 0; i < K; ++i) o += (c[i] = slave[i]) / K;
-  const Vec3 area = K == 3 ? Vec3(0.5 * (c[1] - c[0]).cross(c[2] - c[0]))
-                           : Vec3(0.5 * (c[2] - c[0]).cross(c[3] - c[1]));
+  const Vec3 area = facet_area_vector(c, K);
   if (!(area.norm() > 0)) return;
   const Vec3 n = area.normalized();
   Vec3 e1 = c[1] - c[0];
@@ -204,8 +205,7 @@ void integrate_polygon(std::span<const Vec3> slave, std::span<const MortarMaster
     const int nm = mf.corners;
     P2 q[4], poly[16];
     for (int j = 0; j < nm; ++j) q[j] = plane(mf.x[j]);
-    const Vec3 am = nm == 3 ? Vec3(0.5 * (mf.x[1] - mf.x[0]).cross(mf.x[2] - mf.x[0]))
-                            : Vec3(0.5 * (mf.x[2] - mf.x[0]).cross(mf.x[3] - mf.x[1]));
+    const Vec3 am = facet_area_vector(mf.x.data(), nm);
     if (!(am.norm() > 0) || am.dot(n) > kFacing * am.norm()) continue;
     // Facing, the master's loop runs clockwise on the slave's plane.
     for (int j = 0; j < nm; ++j) poly[j] = q[nm - 1 - j];

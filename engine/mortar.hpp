@@ -46,7 +46,7 @@ struct MortarFacet {
   double area = 0;     // the slave facet's area (its projection on its plane)
   double covered = 0;  // the part of it that facing master facets cover
   int count = 0;       // master nodes with a weight
-  bool overflow = false;  // more than kMaxNodes master nodes (not used)
+  bool overflow = false;  // more than kMaxNodes master nodes: the integrals are incomplete
   std::array<int, kMaxNodes> node{};
   std::array<std::array<double, kMaxNodes>, 4> integral{};  // [slave corner][master node]: int psi_i N_j
   // True when the facing master facets cover the whole slave facet (to a
