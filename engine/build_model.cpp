@@ -10,6 +10,7 @@
 
 #include "body_contact.hpp"
 #include "boundary_extraction.hpp"
+#include "element_kernel.hpp"
 #include "hex8.hpp"
 #include "mesh_generators.hpp"
 #include "mesh_readers.hpp"
@@ -60,19 +61,6 @@ ElementType element_type(const BodyDef& b) {
   throw SceneError(b.where, "element '" + b.element + "' is not implemented");
 }
 
-// Reference Jacobian dX/dxi of a hex at Gauss point q.
-Mat3 hex_jacobian(const double* x, const double* y, const double* z, int q) {
-  Mat3 j = Mat3::Zero();
-  const auto& G = hex8::kGaussGradient[q];
-  for (int i = 0; i < 8; ++i)
-    for (int k = 0; k < 3; ++k) {
-      j(0, k) += x[i] * G[i][k];
-      j(1, k) += y[i] * G[i][k];
-      j(2, k) += z[i] * G[i][k];
-    }
-  return j;
-}
-
 // Reference geometry and mass of one batch; node masses accumulate in `mass`.
 // Lumped masses are row sums of the consistent mass, rho int N_I dV: hex8
 // and quad4 by 2x2(x2) Gauss (exact), tet4 V / 4, tri3 A / 3 per node;
@@ -104,11 +92,7 @@ void init_batch(Model& m, ElementBatch& b, double rho, std::vector<double>& mass
   for (int e = 0; e < n; ++e) {
     const int* c = &b.conn[static_cast<std::size_t>(npe) * e];
     double x[8], y[8], z[8];
-    for (int i = 0; i < npe; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-      z[i] = X[c[i]].z();
-    }
+    kernel::gather_corners(X.data(), c, npe, x, y, z);
     double vol = 0;
     double w[8] = {};
     double* g = &b.grad0[static_cast<std::size_t>(npe) * dim * e];
@@ -119,7 +103,7 @@ void init_batch(Model& m, ElementBatch& b, double rho, std::vector<double>& mass
         hex8::mass_weights(x, y, z, w);
         if (b.points > 1)
           for (int q = 0; q < b.points; ++q) {
-            const Mat3 J0 = hex_jacobian(x, y, z, q);
+            const Mat3 J0 = kernel::hex8_gauss_jacobian(x, y, z, q);
             const double det = J0.determinant();
             if (!(det > 0)) vol = -1;  // refused below
             double* r = &b.point_ref[10 * (static_cast<std::size_t>(e) * b.points + q)];

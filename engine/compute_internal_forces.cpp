@@ -91,11 +91,7 @@ void hex8_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coeff
     const int e = e0 + k;
     const int* c = &b.conn[8 * e];
     double x[8], y[8], z[8];
-    for (int i = 0; i < 8; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-      z[i] = X[c[i]].z();
-    }
+    gather_corners(X, c, 8, x, y, z);
     double* d = dv[k];
     vol[k] = hex8::volume_gradient(x, y, z, d, d + 8, d + 16);
     const double* g0 = &b.grad0[24 * e];
@@ -165,11 +161,7 @@ void hex8_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coeff
     }
     const double* d = dv[k];
     double x[8], y[8], z[8];
-    for (int i = 0; i < 8; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-      z[i] = X[c[i]].z();
-    }
+    gather_corners(X, c, 8, x, y, z);
     const double rho = rho0 * b.volume0[e] / Ve;
     const double cs = b.wave_speed[e];
     const double L = length[k];
@@ -260,10 +252,7 @@ void quad4_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coef
     const int e = e0 + k;
     const int* c = &b.conn[4 * e];
     double x[4], y[4];
-    for (int i = 0; i < 4; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-    }
+    gather_corners(X, c, 4, x, y);
     double* d = da[k];
     area[k] = quad4::area_gradient(x, y, d, d + 4);
     rbar[k] = 0.25 * (x[0] + x[1] + x[2] + x[3]);
@@ -334,10 +323,7 @@ void quad4_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coef
     }
     const double* d = da[k];
     double x[4], y[4];
-    for (int i = 0; i < 4; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-    }
+    gather_corners(X, c, 4, x, y);
     // Out-of-plane measure: thickness, or 2 pi r for the whole revolved ring.
     const double t = axi ? kTwoPi * rbar[k] : thickness;
     const double Ve = A * t;

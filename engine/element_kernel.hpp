@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hex8.hpp"
 #include "model.hpp"
 
 namespace impact::kernel {
@@ -25,6 +26,36 @@ struct ChunkResult {
 struct Coefficients {
   double c_lin = 0, c_quad = 0;
 };
+
+// The corner coordinates of an element (c: its n node ids) as the x, y (and
+// z) arrays the element kernels take.
+inline void gather_corners(const Vec3* X, const int* c, int n, double* x, double* y) {
+  for (int i = 0; i < n; ++i) {
+    x[i] = X[c[i]].x();
+    y[i] = X[c[i]].y();
+  }
+}
+inline void gather_corners(const Vec3* X, const int* c, int n, double* x, double* y, double* z) {
+  for (int i = 0; i < n; ++i) {
+    x[i] = X[c[i]].x();
+    y[i] = X[c[i]].y();
+    z[i] = X[c[i]].z();
+  }
+}
+
+// dx/dxi of a hex8 at its Gauss point q (hex8::kGaussGradient) from the
+// corner coordinates.
+inline Mat3 hex8_gauss_jacobian(const double* x, const double* y, const double* z, int q) {
+  Mat3 j = Mat3::Zero();
+  const auto& G = hex8::kGaussGradient[q];
+  for (int i = 0; i < 8; ++i)
+    for (int k = 0; k < 3; ++k) {
+      j(0, k) += x[i] * G[i][k];
+      j(1, k) += y[i] * G[i][k];
+      j(2, k) += z[i] * G[i][k];
+    }
+  return j;
+}
 
 // The material update of points [p0, p0 + n) of a batch, on spans of its
 // per-point arrays (one dispatch for the chunk); `work` (n entries) for a

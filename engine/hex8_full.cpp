@@ -47,19 +47,6 @@ constexpr int kPoints = 8;
 // cube's own ratio, as for the uniform-strain elements).
 constexpr double kFullScale = 4.0 / 3.0;
 
-// j_q = dx/dxi at Gauss point q from the corner coordinates.
-Mat3 jacobian(const double* x, const double* y, const double* z, int q) {
-  Mat3 j = Mat3::Zero();
-  const auto& G = hex8::kGaussGradient[q];
-  for (int i = 0; i < 8; ++i)
-    for (int k = 0; k < 3; ++k) {
-      j(0, k) += x[i] * G[i][k];
-      j(1, k) += y[i] * G[i][k];
-      j(2, k) += z[i] * G[i][k];
-    }
-  return j;
-}
-
 }  // namespace
 
 void hex8_full_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
@@ -76,11 +63,7 @@ void hex8_full_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, 
     const int e = e0 + k;
     const int* c = &b.conn[8 * e];
     double x[8], y[8], z[8];
-    for (int i = 0; i < 8; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-      z[i] = X[c[i]].z();
-    }
+    gather_corners(X, c, 8, x, y, z);
     double* d = dv[k];
     vol[k] = hex8::volume_gradient(x, y, z, d, d + 8, d + 16);
     double div = 0;
@@ -92,7 +75,7 @@ void hex8_full_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, 
     bool ok = vol[k] > 0;
     for (int p = 0; p < kPoints; ++p) {
       const double* r = &b.point_ref[10 * (static_cast<std::size_t>(e) * kPoints + p)];
-      const Mat3 Fq = jacobian(x, y, z, p) * Eigen::Map<const Mat3>(r);
+      const Mat3 Fq = hex8_gauss_jacobian(x, y, z, p) * Eigen::Map<const Mat3>(r);
       const double Jq = Fq.determinant();
       ok = ok && Jq > 0;
       b.F[static_cast<std::size_t>(e) * kPoints + p] = Jq > 0 && Je > 0 ? Mat3(std::cbrt(Je / Jq) * Fq) : Fq;
@@ -121,11 +104,7 @@ void hex8_full_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, 
     }
     const double* d = dv[k];
     double x[8], y[8], z[8];
-    for (int i = 0; i < 8; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-      z[i] = X[c[i]].z();
-    }
+    gather_corners(X, c, 8, x, y, z);
     const double V0 = b.volume0[e], Je = Ve / V0;
     const double rho = rho0 / Je;
     double cs = 0, p_bar = 0;
@@ -142,7 +121,7 @@ void hex8_full_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, 
     double detj[kPoints];
     Mat3 Gf = Mat3::Zero();
     for (int p = 0; p < kPoints; ++p) {
-      const Mat3 j = jacobian(x, y, z, p);
+      const Mat3 j = hex8_gauss_jacobian(x, y, z, p);
       detj[p] = j.determinant();
       jit[p] = j.inverse().transpose();
       // sum_I grad N_I grad N_I^T = j^-T C_q j^-1 (hex8::kGaussGradientGram).

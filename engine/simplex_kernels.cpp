@@ -27,11 +27,7 @@ void tet4_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coeff
     const int e = e0 + k;
     const int* c = &b.conn[4 * e];
     double x[4], y[4], z[4];
-    for (int i = 0; i < 4; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-      z[i] = X[c[i]].z();
-    }
+    gather_corners(X, c, 4, x, y, z);
     double* d = dv[k];
     vol[k] = tet4::volume_gradient(x, y, z, d, d + 4, d + 8);
     const double* g0 = &b.grad0[12 * static_cast<std::size_t>(e)];
@@ -92,10 +88,7 @@ void tri3_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coeff
     const int e = e0 + k;
     const int* c = &b.conn[3 * e];
     double x[3], y[3];
-    for (int i = 0; i < 3; ++i) {
-      x[i] = X[c[i]].x();
-      y[i] = X[c[i]].y();
-    }
+    gather_corners(X, c, 3, x, y);
     double* d = da[k];
     area[k] = tri3::area_gradient(x, y, d, d + 3);
     rbar[k] = kThird * (x[0] + x[1] + x[2]);
