@@ -2,6 +2,8 @@
 # the rigid frictionless symmetry plane (REFERENCES.md): F_max = 10.70 kN,
 # t_c = 40.3 us. Axisymmetric half disc, 60 cells along the radius.
 # Measured (issue 3 note): peak 11.18 kN (+4.5%), contact 39.0 us (-3.2%).
+# The finite ball itself peaks 5.5% above the half-space formula at this
+# speed (tests/verification/test_hertz.cpp, finite_ball.hpp).
 dimension: axisymmetric
 end_time: 60.0e-6
 materials:
