@@ -503,6 +503,11 @@ void SceneReader::read_body_material(BodyDef& b, const Value& material) {
 // with the material's density, its mass, centre and inertia; six degrees of
 // freedom. Any material will do (only its density is read).
 void SceneReader::read_rigid(BodyDef& b, const Value& v) {
+  // SCENE.md's rigid body from an analytic shape (a free ball) is not built:
+  // said so, before the key check would call `shape` unknown.
+  if (const auto shape = Map::any(v).find("shape"))
+    shape->fail("a rigid body from an analytic shape is not implemented yet: give it a hex8 mesh "
+                "(generate: sphere), or make it a type: surface with motion {velocity: [..]}");
   const Map m(v,
               {"name", "type", "material", "mesh", "element", "translate", "initial_velocity",
                "initial_angular_velocity", "motion"},

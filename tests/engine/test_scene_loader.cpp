@@ -526,11 +526,11 @@ TEST_F(SceneLoader, NotImplementedYetIsSaidPlainly) {
   const std::string rigid_model = replaced(kFull, "model: elastic", "model: rigid");
   EXPECT_ERROR(error_of(rigid_model), at(line_with(rigid_model, "young")) + "materials.copper.young: ",
                "not a key of model 'rigid'");
-  // A rigid body has a mesh, not a shape.
+  // A rigid body from a shape (SCENE.md) is not built yet.
   const std::string rigid =
       replaced(kFull, "type: surface\n    shape: {plane", "type: rigid\n    shape: {plane");
   EXPECT_ERROR(error_of(rigid), at(line_with(rigid, "shape: {plane")) + "bodies.2.shape: ",
-               "unknown key for type: rigid");
+               "a rigid body from an analytic shape is not implemented yet");
   // Penalty contact is implemented (against analytic surfaces and between
   // two bodies): the loader reads the method.
   const std::string penalty = replaced(kFull, "method: bipotential", "method: penalty");
