@@ -91,6 +91,13 @@ void account_energy(Model& m, const StepTimes& st, Energies& e) {
       const Vec3 V = rb.velocity_old + w * (rb.velocity - rb.velocity_old);
       const Vec3 omega = rb.omega_old + w * (rb.omega - rb.omega_old);
       sm[0] = rb.kinetic_energy(V, omega);
+      // A ball's contact torque (tangential forces R from its centre node)
+      // works on its rotation, by the same trapezoid (at t = 0: the impulse
+      // on the mean spin), as friction: the normal force has no arm.
+      if (st.dt_prev == 0)
+        sm[5] -= st.dt_n * rb.contact_torque.dot(0.5 * (rb.omega_old + rb.omega));
+      else
+        sm[5] -= 0.5 * st.dt_prev * rb.omega_old.dot(rb.contact_torque_old + rb.contact_torque);
     }
     kinetic += sm[0];
     e.internal += sm[1];
@@ -115,8 +122,11 @@ void account_energy(Model& m, const StepTimes& st, Energies& e) {
   // The forces at x^n become the old ones of the next step. The impulses of
   // t = 0 were counted whole, by the impulse formula: they take no part in
   // the next trapezoid.
-  if (st.dt_prev == 0)
+  if (st.dt_prev == 0) {
     for (auto* a : {&s.fc_normal, &s.fc_tangent}) std::fill(a->begin(), a->end(), Vec3::Zero());
+    for (RigidBody& rb : m.rigid) rb.contact_torque = Vec3::Zero();
+  }
+  for (RigidBody& rb : m.rigid) std::swap(rb.contact_torque_old, rb.contact_torque);
   std::swap(s.f_int_old, s.f_int);
   std::swap(s.f_hg_old, s.f_hg);
   std::swap(s.f_ext_old, s.f_ext);

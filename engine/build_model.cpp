@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "body_contact.hpp"
@@ -266,6 +267,14 @@ ContactPair::PenaltySprings penalty_springs(const Model& m, int body, double sca
   return out;
 }
 
+// A rigid ball's mass, 4/3 pi R^3 rho.
+double ball_mass(const Model& m, const BodyDef& bd) {
+  double rho = 0;
+  for (std::size_t k = 0; k < m.def.materials.size(); ++k)
+    if (m.def.materials[k].name == bd.material) rho = materials::density(m.materials[k]);
+  return 4.0 / 3.0 * std::numbers::pi * std::pow(bd.shape.radius, 3) * rho;
+}
+
 // Mass, centre and inertia of a rigid body's hex8 mesh: the density
 // integrated over each element's trilinear map with 3 x 3 x 3 Gauss points
 // (exact: the integrands x^2 det J are of degree 4 per direction, within
@@ -274,6 +283,18 @@ RigidBody make_rigid_body(const Model& m, int body_index) {
   const Body& body = m.bodies[body_index];
   RigidBody rb;
   rb.body = body_index;
+  const BodyDef& bd = m.def.bodies[body_index];
+  if (body.ball_radius > 0) {
+    // A solid ball: I = 2/5 M R^2 about any axis through the centre.
+    rb.mass = ball_mass(m, bd);
+    rb.centre = m.info.X[body.first_node];
+    rb.inertia0 = (0.4 * rb.mass * body.ball_radius * body.ball_radius) * Mat3::Identity();
+    rb.velocity = rb.velocity_old = bd.initial_velocity;
+    rb.omega = rb.omega_old = bd.initial_angular_velocity;
+    rb.momentum = rb.inertia0 * rb.omega;
+    rb.r0 = {Vec3::Zero()};
+    return rb;
+  }
   static constexpr double kCorner[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
                                            {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
   const double g = std::sqrt(0.6);
@@ -313,7 +334,6 @@ RigidBody make_rigid_body(const Model& m, int body_index) {
   rb.centre = first / mass;
   const Mat3 central = second - mass * rb.centre * rb.centre.transpose();
   rb.inertia0 = central.trace() * Mat3::Identity() - central;  // I = int rho (|r|^2 1 - r r^T)
-  const BodyDef& bd = m.def.bodies[body_index];
   rb.velocity = rb.velocity_old = bd.initial_velocity;
   rb.omega = rb.omega_old = bd.initial_angular_velocity;
   rb.momentum = rb.inertia0 * rb.omega;
@@ -379,7 +399,15 @@ Model build_model(const SceneDef& def) {
     body.name = bd.name;
     body.type = bd.type;
     body.def_index = static_cast<int>(bi);
-    if (bd.type == "deformable" || bd.type == "rigid") {
+    if (bd.type == "rigid" && !bd.shape.kind.empty()) {
+      // A rigid ball: its centre is its one node (mass and inertia:
+      // make_rigid_body), the sphere its contact surface.
+      body.first_node = nodes;
+      body.node_count = 1;
+      nodes += 1;
+      body.ball_radius = bd.shape.radius;
+      meshes[bi].nodes = {bd.shape.center + bd.translate};
+    } else if (bd.type == "deformable" || bd.type == "rigid") {
       if (!bd.mesh.file.empty()) {
         const MeshFile file = read_mesh_file(bd.mesh.file, bd.mesh.where);
         meshes[bi] = select_mesh(file, element_type(bd), bd.mesh.blocks, bd.mesh.where);
@@ -414,6 +442,7 @@ Model build_model(const SceneDef& def) {
       m.info.X[body.first_node + i] = mesh.nodes[i];
       m.info.body[body.first_node + i] = static_cast<int>(bi);
     }
+    if (body.ball_radius > 0) continue;  // no elements
     int mat = -1;
     for (std::size_t k = 0; k < def.materials.size(); ++k)
       if (def.materials[k].name == bd.material) mat = static_cast<int>(k);
@@ -436,6 +465,15 @@ Model build_model(const SceneDef& def) {
     m.batches.push_back(std::move(b));
   }
   init_reference(m);
+  // A ball's node carries the ball's mass (gravity, the history's
+  // mass-weighted probes); its inertia is its RigidBody's.
+  for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
+    const Body& body = m.bodies[bi];
+    if (body.ball_radius <= 0) continue;
+    const double mass = ball_mass(m, def.bodies[bi]);
+    m.state.mass[body.first_node] = mass;
+    m.state.inv_mass[body.first_node] = 1 / mass;
+  }
 
   // Initial velocity: translation plus rotation about the body's centre of mass.
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
@@ -546,7 +584,19 @@ Model build_model(const SceneDef& def) {
     if (rigid && cd.orthotropic && cd.mu1 != cd.mu2)
       throw SceneError(cd.where, "orthotropic friction with a rigid body is not implemented");
     ContactPair p;
-    if (a_def && b_def) {
+    const bool a_ball = m.bodies[a].ball_radius > 0, b_ball = m.bodies[b].ball_radius > 0;
+    if (a_def && b_def && (a_ball || b_ball)) {
+      // A ball meets a deformable body's nodes; rigid against rigid (a
+      // mesh or another ball) has no contact search yet.
+      const int ball = a_ball ? a : b, other = a_ball ? b : a;
+      if (a == b) throw SceneError(cd.where, "a rigid ball has no self-contact");
+      if (m.bodies[other].type == "rigid")
+        throw SceneError(cd.where, "contact between two rigid bodies ('" + cd.a + "' and '" + cd.b +
+                                       "') is not implemented (one of them can be a type: surface)");
+      p.kind = ContactPair::Kind::ball;
+      p.a = other;
+      p.b = ball;
+    } else if (a_def && b_def) {
       p.kind = ContactPair::Kind::bodies;
       p.a = a;
       p.b = b;

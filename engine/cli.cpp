@@ -137,7 +137,10 @@ void describe(const Simulation& sim, std::ostream& out) {
   out << "bodies\n";
   for (const Body& b : m.bodies) {
     out << "  " << b.name << ": " << b.type;
-    if (b.type != "surface") {
+    if (b.ball_radius > 0) {
+      out << " ball, radius " << fmt(b.ball_radius) << " m, mass " << fmt(m.state.mass[b.first_node])
+          << " kg";
+    } else if (b.type != "surface") {
       int ne = 0;
       std::string type;
       for (int bi : b.batches) {
@@ -182,13 +185,18 @@ void describe(const Simulation& sim, std::ostream& out) {
     out << "  " << p.name << ": " << (p.penalty ? "penalty (scale " + fmt(p.penalty_scale) + ")" : std::string("bipotential"))
         << ", friction " << fmt(p.mu);
     if (p.orthotropic) out << " / " << fmt(p.mu2) << " (orthotropic)";
-    out << (p.kind == ContactPair::Kind::bodies ? (p.a == p.b ? ", self-contact" : ", two-pass node-to-facet") : "") << "\n";
+    if (p.kind == ContactPair::Kind::bodies) out << (p.a == p.b ? ", self-contact" : ", two-pass node-to-facet");
+    if (p.kind == ContactPair::Kind::ball) out << ", nodes on the ball";
+    out << "\n";
   }
   const ElementCheck& c = sim.element_check();
   const double stable = sim.stable_step();
   const double dt = d.time_step.fixed ? *d.time_step.fixed : d.time_step.cfl * stable;
-  out << "stable step " << fmt(stable) << " s (element " << c.dt_element << " of body '"
-      << m.bodies[m.batches[c.dt_batch].body].name << "'";
+  if (c.dt_batch >= 0)
+    out << "stable step " << fmt(stable) << " s (element " << c.dt_element << " of body '"
+        << m.bodies[m.batches[c.dt_batch].body].name << "'";
+  else
+    out << "stable step " << fmt(stable) << " s (no element limits it";
   if (stable < c.dt_min) out << "; the elements alone allow " << fmt(c.dt_min) << " s, penalty springs cut it";
   out << "), step used " << fmt(dt) << " s\n";
   out << "steps      about " << static_cast<long>(std::ceil(d.end_time / dt)) << " to end_time "
@@ -210,10 +218,13 @@ void describe(const Simulation& sim, std::ostream& out) {
     }
     if (steps > 0) {
       const double per_step = wall / steps;
-      out << "wall time  about " << fmt(per_step * std::ceil(d.end_time / dt), 3) << " s ("
-          << fmt(per_step * 1e6 / std::max(1, m.element_count()), 3)
-          << " us per element-cycle over " << steps << " calibration steps, "
-          << tbb::info::default_concurrency() << " threads available)\n";
+      out << "wall time  about " << fmt(per_step * std::ceil(d.end_time / dt), 3) << " s (";
+      if (m.element_count() > 0)
+        out << fmt(per_step * 1e6 / m.element_count(), 3) << " us per element-cycle";
+      else
+        out << fmt(per_step * 1e6, 3) << " us per step";
+      out << " over " << steps << " calibration steps, " << tbb::info::default_concurrency()
+          << " threads available)\n";
     }
   }
   out << "elements   " << m.element_count() << ", nodes " << m.state.size() << ", memory about "

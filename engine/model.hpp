@@ -110,6 +110,11 @@ struct Body {
   // (surface.offset = velocity * t).
   AnalyticSurface surface;
   Vec3 velocity = Vec3::Zero();
+  // A rigid ball (type: rigid with shape: {sphere}): one node, its centre,
+  // and this radius (0 for every other body). It meets surfaces at the
+  // centre's distance less R, and other bodies' nodes on the sphere about
+  // the centre's current position.
+  double ball_radius = 0;
 };
 
 // A free rigid body (type: rigid, motion: free): six degrees of freedom.
@@ -129,6 +134,10 @@ struct RigidBody {
   Vec3 omega = Vec3::Zero();         // omega^{n+1/2}
   Vec3 velocity_old = Vec3::Zero(), omega_old = Vec3::Zero();  // ^{n-1/2}
   std::vector<Vec3> r0;              // node offsets from the centre, reference orientation
+  // A ball's contact torque about its centre at t^n and t^{n-1} (its node
+  // is the centre, so the nodal force has no lever arm; account_energy adds
+  // this torque's work). Zero for a mesh body.
+  Vec3 contact_torque = Vec3::Zero(), contact_torque_old = Vec3::Zero();
   Mat3 inverse_inertia() const { return rotation * inertia0.inverse() * rotation.transpose(); }
   // 1/2 M |V|^2 + 1/2 omega . (R I0 R^T) omega, for a velocity and spin of it.
   double kinetic_energy(const Vec3& V, const Vec3& w) const {
@@ -137,9 +146,10 @@ struct RigidBody {
 };
 
 struct ContactPair {
-  // surface: a deformable body (a) against an analytic surface (b);
-  // bodies: two deformable bodies, or one with itself (a == b).
-  enum class Kind { surface, bodies };
+  // surface: a deformable or rigid body (a) against an analytic surface (b);
+  // bodies: two deformable bodies, or one with itself (a == b);
+  // ball: a deformable body's nodes (a) against a rigid ball (b).
+  enum class Kind { surface, bodies, ball };
   Kind kind = Kind::surface;
   int a = 0;
   int b = 0;

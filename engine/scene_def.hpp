@@ -136,7 +136,7 @@ struct MotionDef {
 
 struct BodyDef {
   std::string name;
-  std::string type;  // deformable | surface (rigid comes with the contact issue)
+  std::string type;  // deformable | rigid | surface
   std::string material;
   MeshDef mesh;
   std::string element;  // hex8 | quad4
@@ -144,8 +144,8 @@ struct BodyDef {
   Vec3 translate = Vec3::Zero();
   Vec3 initial_velocity = Vec3::Zero();
   Vec3 initial_angular_velocity = Vec3::Zero();
-  ShapeDef shape;     // surfaces
-  MotionDef motion;   // surfaces
+  ShapeDef shape;     // surfaces, and rigid balls (a sphere)
+  MotionDef motion;   // surfaces and rigid bodies
   SourceRef where;
 };
 

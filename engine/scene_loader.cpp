@@ -501,24 +501,36 @@ void SceneReader::read_body_material(BodyDef& b, const Value& material) {
 
 // A rigid body: a mesh that only gives its shape (the contact surface) and,
 // with the material's density, its mass, centre and inertia; six degrees of
-// freedom. Any material will do (only its density is read).
+// freedom. Any material will do (only its density is read). Or a ball,
+// `shape: {sphere: {center, radius}}` (the one shape of finite volume): an
+// exact sphere for contact, mass 4/3 pi R^3 rho and inertia 2/5 M R^2.
 void SceneReader::read_rigid(BodyDef& b, const Value& v) {
-  // SCENE.md's rigid body from an analytic shape (a free ball) is not built:
-  // said so, before the key check would call `shape` unknown.
-  if (const auto shape = Map::any(v).find("shape"))
-    shape->fail("a rigid body from an analytic shape is not implemented yet: give it a hex8 mesh "
-                "(generate: sphere), or make it a type: surface with motion {velocity: [..]}");
-  const Map m(v,
-              {"name", "type", "material", "mesh", "element", "translate", "initial_velocity",
-               "initial_angular_velocity", "motion"},
-              "for type: rigid");
+  const bool ball = Map::any(v).has("shape");
+  const Map m = ball ? Map(v,
+                           {"name", "type", "material", "shape", "translate", "initial_velocity",
+                            "initial_angular_velocity", "motion"},
+                           "for type: rigid with a shape")
+                     : Map(v,
+                           {"name", "type", "material", "mesh", "element", "translate",
+                            "initial_velocity", "initial_angular_velocity", "motion"},
+                           "for type: rigid");
   if (planar())
     m.get("type").fail("rigid bodies need a 3d scene (not implemented in " + dimension_name() +
                        ")");
   read_body_material(b, m.get("material"));
-  b.element = "hex8";
-  if (auto e = m.find("element")) b.element = e->choice("element for a rigid body", {"hex8"});
-  read_mesh(b, m.get("mesh"));
+  if (ball) {
+    const Map shapes(m.get("shape"), {"sphere"}, "for a rigid body (the one shape with a volume)");
+    if (shapes.entries().size() != 1)
+      shapes.fail("give one shape: {sphere: {center: [x, y, z], radius: R}}");
+    const Map::Entry& sphere = shapes.entries().front();
+    if (Map::any(sphere.value).has("inside"))
+      Map::any(sphere.value).get("inside").fail("a rigid ball is solid: inside is for a type: surface cavity");
+    read_shape(b.shape, sphere);
+  } else {
+    b.element = "hex8";
+    if (auto e = m.find("element")) b.element = e->choice("element for a rigid body", {"hex8"});
+    read_mesh(b, m.get("mesh"));
+  }
   if (auto x = m.find("translate")) b.translate = vector(*x);
   if (auto x = m.find("initial_velocity")) b.initial_velocity = vector(*x);
   if (auto x = m.find("initial_angular_velocity")) read_angular_velocity(b, *x);

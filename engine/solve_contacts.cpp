@@ -184,32 +184,40 @@ Vec3 bipotential_local(const Vec3& q, const Vec3& n, const Mat3& W, double mu, V
 }
 
 // The contacts' view of the free rigid bodies during a solve: impulses at a
-// node of one change its V and omega; its nodes' velocities follow.
+// node of one change its V and omega; its nodes' velocities follow. The
+// contact point is the node, except on a rigid ball, whose node is its
+// centre: there the point is R along `towards` from it (-n for the ball as
+// the slave, +n as the master, n the contact normal).
 struct RigidView {
   Model& m;
   std::vector<Mat3> inv_inertia;  // (R I0 R^T)^-1 at x^n
   std::vector<double> extent;     // largest |r0|: turns a change of omega into one of velocity
+  std::vector<double> radius;     // a ball's radius, else 0
   std::vector<double> moved;      // a sweep's velocity change of each body (for convergence)
   explicit RigidView(Model& model) : m(model) {
     for (const RigidBody& rb : m.rigid) {
       inv_inertia.push_back(rb.inverse_inertia());
-      double e = 0;
+      radius.push_back(m.bodies[rb.body].ball_radius);
+      double e = radius.back();
       for (const Vec3& r : rb.r0) e = std::max(e, r.norm());
       extent.push_back(e);
     }
     moved.assign(m.rigid.size(), 0.0);
   }
-  Vec3 arm(int rb, int node) const { return m.state.x[node] - m.rigid[rb].centre; }
-  Vec3 velocity(int node) const {
+  Vec3 arm(int rb, int node, const Vec3& towards) const {
+    const Vec3 r = m.state.x[node] - m.rigid[rb].centre;
+    return radius[rb] > 0 ? Vec3(r + radius[rb] * towards) : r;
+  }
+  Vec3 velocity(int node, const Vec3& towards) const {
     const int b = m.rigid_of_node[node];
     if (b < 0) return m.state.v[node];
     const RigidBody& rb = m.rigid[b];
-    return rb.velocity + rb.omega.cross(arm(b, node));
+    return rb.velocity + rb.omega.cross(arm(b, node, towards));
   }
-  void kick(int b, int node, const Vec3& dp) {
+  void kick(int b, int node, const Vec3& towards, const Vec3& dp) {
     RigidBody& rb = m.rigid[b];
     const Vec3 dv = dp / rb.mass;
-    const Vec3 dL = arm(b, node).cross(dp);
+    const Vec3 dL = arm(b, node, towards).cross(dp);
     const Vec3 dw = inv_inertia[b] * dL;
     rb.velocity += dv;
     rb.momentum += dL;
@@ -224,7 +232,7 @@ struct RigidView {
     double C[1 + kMaxMasters];
     Vec3 R[1 + kMaxMasters];
     int nb = 0;
-    auto add = [&](int node, double c) {
+    auto add = [&](int node, double c, const Vec3& towards) {
       const int b = m.rigid_of_node[node];
       if (b < 0) return;
       int k = 0;
@@ -236,10 +244,10 @@ struct RigidView {
         ++nb;
       }
       C[k] += c;
-      R[k] += c * arm(b, node);
+      R[k] += c * arm(b, node, towards);
     };
-    add(cp.node, 1.0);
-    for (int i = 0; i < cp.masters; ++i) add(cp.master_node[i], -cp.N[i]);
+    add(cp.node, 1.0, -cp.normal);
+    for (int i = 0; i < cp.masters; ++i) add(cp.master_node[i], -cp.N[i], cp.normal);
     for (int k = 0; k < nb; ++k) {
       Mat3 X;
       X << 0, -R[k].z(), R[k].y(), R[k].z(), 0, -R[k].x(), -R[k].y(), R[k].x(), 0;
@@ -252,7 +260,7 @@ struct RigidView {
     for (std::size_t b = 0; b < m.rigid.size(); ++b) {
       const Body& body = m.bodies[m.rigid[b].body];
       for (int i = body.first_node; i < body.first_node + body.node_count; ++i)
-        m.state.v[i] = velocity(i);
+        m.state.v[i] = velocity(i, Vec3::Zero());
     }
   }
 };
@@ -306,10 +314,10 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   }
   // The sweep's net velocity change per node (deformable) and per rigid body.
   std::vector<Vec3> moved(nodes.size(), Vec3::Zero());
-  auto kick_one = [&](int node, int sl, const Vec3& dp) {
+  auto kick_one = [&](int node, int sl, const Vec3& towards, const Vec3& dp) {
     const int b = m.rigid_of_node[node];
     if (b >= 0) {
-      rigid.kick(b, node, dp);
+      rigid.kick(b, node, towards, dp);
       return;
     }
     const auto& c = m.info.constraint[node];
@@ -322,12 +330,13 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   };
   auto apply = [&](std::size_t k, const Vec3& d) {
     const ContactPoint& cp = cps[k];
-    kick_one(cp.node, slots[k][0], d);
-    for (int i = 0; i < cp.masters; ++i) kick_one(cp.master_node[i], slots[k][1 + i], -cp.N[i] * d);
+    kick_one(cp.node, slots[k][0], -cp.normal, d);
+    for (int i = 0; i < cp.masters; ++i)
+      kick_one(cp.master_node[i], slots[k][1 + i], cp.normal, -cp.N[i] * d);
   };
   auto relative_velocity = [&](const ContactPoint& cp) {
-    Vec3 u = rigid.velocity(cp.node) - cp.surface_velocity;
-    for (int i = 0; i < cp.masters; ++i) u -= cp.N[i] * rigid.velocity(cp.master_node[i]);
+    Vec3 u = rigid.velocity(cp.node, -cp.normal) - cp.surface_velocity;
+    for (int i = 0; i < cp.masters; ++i) u -= cp.N[i] * rigid.velocity(cp.master_node[i], cp.normal);
     return u;
   };
   // Warm start (DESIGN.md): each contact begins with the impulse its (pair,
@@ -559,6 +568,16 @@ ContactStats solve_contacts(Model& m, const StepTimes& st, const std::vector<Con
   // contact work however large the impulses that hold it, and a node
   // arriving at v loses m v^2 / 2. Master nodes take -N_i F.
   const double dtn = st.dt_n > 0 ? st.dt_n : st.dt_next;
+  // A free ball's node is its centre: the torque of its contact forces
+  // about it (from the contact points R away) is kept apart for the energy
+  // balance (account_energy), which sees the node's force only.
+  for (RigidBody& rb : m.rigid) rb.contact_torque = Vec3::Zero();
+  auto ball_torque = [&](int node, const Vec3& towards, const Vec3& F) {
+    const int b = m.rigid_of_node[node];
+    if (b < 0) return;
+    const double R = m.bodies[m.rigid[b].body].ball_radius;
+    if (R > 0) m.rigid[b].contact_torque += (R * towards).cross(F);
+  };
   // A fixed or prescribed component takes no impulse: the force the contact
   // puts on it is held by its drive, a reaction (external work), so that
   // the contact work on a prescribed master (a moving rigid body) balances.
@@ -582,8 +601,10 @@ ContactStats solve_contacts(Model& m, const StepTimes& st, const std::vector<Con
     s.fc_tangent[cp.node] += ft;
     s.fc_surface_velocity[cp.node] = cp.surface_velocity;
     reaction(cp.node, F);
+    ball_torque(cp.node, -n, F);
     for (int i = 0; i < cp.masters; ++i) {
       const int j = cp.master_node[i];
+      ball_torque(j, n, -cp.N[i] * F);
       s.f_contact[j] -= cp.N[i] * F;
       s.fc_normal[j] -= cp.N[i] * fn * n;
       s.fc_tangent[j] -= cp.N[i] * ft;

@@ -128,6 +128,8 @@ void OutputWriter::history_row(const Simulation& sim) {
         lo = lo.cwiseMin(m.state.x[i]);
         hi = hi.cwiseMax(m.state.x[i]);
       }
+      lo.array() -= body.ball_radius;  // a rigid ball: its centre +- R
+      hi.array() += body.ball_radius;
       for (int k = 0; k < 3; ++k) row << "," << num(lo[k]) << "," << num(hi[k]);
     } else if (p.quantity == "energy") {
       row << "," << num(e.body_kinetic[b]) << "," << num(e.body_internal[b]);
@@ -141,7 +143,17 @@ void OutputWriter::history_row(const Simulation& sim) {
       }
       const Vec3 com = mx / mt, vel = mv / mt;
       Vec3 out = p.quantity == "velocity" ? vel : com;
-      if (p.quantity == "angular_velocity") {
+      if (p.quantity == "angular_velocity" && body.ball_radius > 0) {
+        // A ball's node is its centre: its spin is its rigid body's, at t^n
+        // (weighted as velocity_at_n weighs the half steps).
+        out = Vec3::Zero();
+        for (const RigidBody& rb : m.rigid) {
+          if (rb.body != b) continue;
+          const auto& t = sim.times();
+          const double w = t.dt_prev > 0 && t.dt_n > 0 ? 0.5 * t.dt_prev / t.dt_n : 0.0;
+          out = rb.omega_old + w * (rb.omega - rb.omega_old);
+        }
+      } else if (p.quantity == "angular_velocity") {
         // omega = I^{-1} L about the centre of mass (lumped point masses).
         Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
         Vec3 L = Vec3::Zero();
@@ -224,6 +236,16 @@ void OutputWriter::frame(const Simulation& sim) {
         eps.values.push_back(ep);
         temp.values.push_back(th);
       }
+    }
+    if (body.ball_radius > 0) {
+      // A rigid ball is its centre: one VTK vertex, no stress, with its
+      // radius (ParaView: a Glyph filter, sphere, scaled by `radius`).
+      fd.vtk_cell_type = 1;
+      fd.nodes_per_cell = 1;
+      fd.connectivity = {0};
+      for (int k = 0; k < 6; ++k) stress.values.push_back(0.0);
+      for (FrameArray* a : {&vm, &pr, &eps, &temp}) a->values.push_back(0.0);
+      fd.cell_data.push_back({"radius", 1, {body.ball_radius}});
     }
     if (wants("stress")) fd.cell_data.push_back(std::move(stress));
     if (wants("von_mises")) fd.cell_data.push_back(std::move(vm));

@@ -442,6 +442,35 @@ TEST(CliBadInput, BoundaryBoxSelectsNoNodes) {
   EXPECT_NE(b.r.err.find("selects no nodes"), std::string::npos) << b.r.err;
 }
 
+// A rigid ball meets deformable bodies and surfaces; against another rigid
+// body (or itself) it has no contact search: said at the pair's line.
+TEST(CliBadInput, RigidBallAgainstARigidBody) {
+  const std::string scene = R"(end_time: 1.0e-5
+time_step: {fixed: 1.0e-6}
+materials:
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0, 0, 0.02], radius: 0.01}}
+  - name: block
+    type: rigid
+    material: steel
+    mesh: {generate: box, size: [0.01, 0.01, 0.01], cells: [1, 1, 1]}
+contacts:
+  - {pair: [ball, block]}
+output: {dir: SCENE_OUT}
+)";
+  BadRun b;
+  run_bad(b, scene);
+  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "- {pair: [ball, block]}"), "contacts.0"));
+  EXPECT_NE(b.r.err.find("contact between two rigid bodies"), std::string::npos) << b.r.err;
+  BadRun self;
+  run_bad(self, replaced(scene, "[ball, block]", "[ball, ball]"));
+  EXPECT_BAD_INPUT(self, "a rigid ball has no self-contact");
+}
+
 TEST(CliBadInput, FixedStepAboveStableStep) {
   BadRun b;
   // kBase's elements are 10 mm cubes of aluminium (nu = 0.3, dilatational

@@ -108,8 +108,8 @@ TEST(Run, Tet4AndHex8FullAreBitwiseIdenticalForOneAndTwoThreads) {
 // contact between bodies is parallel: the candidate queries in slices of
 // slave nodes, the closest points per node, the coloured Gauss-Seidel
 // sweeps, with a free rigid body in the solve. A block sliding on a
-// deformable base (over 1,000 contacts, colours of more than 256), and a
-// rigid weight dropped on the same base.
+// deformable base (over 1,000 contacts, colours of more than 256), a
+// rigid weight and a spinning rigid ball dropped on the same base.
 TEST(RunContact, BodyContactIsBitwiseIdenticalForOneAndTwoThreads) {
   const fs::path dir = fs::temp_directory_path() / "impact_run_contact_tests";
   fs::remove_all(dir);
@@ -138,9 +138,16 @@ bodies:
     mesh: {generate: box, size: [0.008, 0.008, 0.004], cells: [4, 4, 2], origin: [0.04, 0.04, 1.0e-7]}
     initial_velocity: [0, -0.5, -3.0]
     initial_angular_velocity: [0, 0, 20.0]
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0.044, 0.01, 0.0030001], radius: 0.003}}
+    initial_velocity: [1.0, 0, -3.0]
+    initial_angular_velocity: [0, 100.0, 0]
 contacts:
   - {pair: [block, base], friction: 0.3}
   - {pair: [weight, base], friction: 0.2}
+  - {pair: [ball, base], friction: 0.2}
 boundary_conditions:
   - {nodes: {body: base, box: [[-1, -1, -1], [1, 1, -0.004]]}, fix: [x, y, z]}
 output:
@@ -151,6 +158,8 @@ output:
     - {body: weight, quantity: angular_velocity}
     - {pair: [block, base], quantity: normal_force}
     - {pair: [weight, base], quantity: tangential_force}
+    - {body: ball, quantity: angular_velocity}
+    - {pair: [ball, base], quantity: tangential_force}
 )";
   for (const char* threads : {"1", "2"}) {
     std::ostringstream out, err;
@@ -162,7 +171,7 @@ output:
   const std::string h1 = slurp(dir / "1" / "history.csv"), h2 = slurp(dir / "2" / "history.csv");
   EXPECT_GT(h1.size(), 2000u);
   EXPECT_EQ(h1, h2);
-  for (const char* frame : {"base_000001.vtu", "block_000001.vtu", "weight_000001.vtu"})
+  for (const char* frame : {"base_000001.vtu", "block_000001.vtu", "weight_000001.vtu", "ball_000001.vtu"})
     EXPECT_EQ(slurp(dir / "1" / "frames" / frame), slurp(dir / "2" / "frames" / frame)) << frame;
   // The contacts were there: both pairs pushed.
   EXPECT_NE(h1.find("block~base.fn"), std::string::npos);

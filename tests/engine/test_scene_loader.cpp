@@ -526,11 +526,11 @@ TEST_F(SceneLoader, NotImplementedYetIsSaidPlainly) {
   const std::string rigid_model = replaced(kFull, "model: elastic", "model: rigid");
   EXPECT_ERROR(error_of(rigid_model), at(line_with(rigid_model, "young")) + "materials.copper.young: ",
                "not a key of model 'rigid'");
-  // A rigid body from a shape (SCENE.md) is not built yet.
-  const std::string rigid =
-      replaced(kFull, "type: surface\n    shape: {plane", "type: rigid\n    shape: {plane");
-  EXPECT_ERROR(error_of(rigid), at(line_with(rigid, "shape: {plane")) + "bodies.2.shape: ",
-               "a rigid body from an analytic shape is not implemented yet");
+  // A rigid body's shape is a ball: a plane has no volume (nor mass).
+  const std::string rigid = replaced(kFull, "type: surface\n    shape: {plane",
+                                     "type: rigid\n    material: copper\n    shape: {plane");
+  EXPECT_ERROR(error_of(rigid), at(line_with(rigid, "shape: {plane")) + "bodies.2.shape.plane: ",
+               "unknown key for a rigid body (the one shape with a volume)");
   // Penalty contact is implemented (against analytic surfaces and between
   // two bodies): the loader reads the method.
   const std::string penalty = replaced(kFull, "method: bipotential", "method: penalty");
@@ -600,6 +600,50 @@ TEST_F(SceneLoader, RigidBodiesReadTheirMotionAndRefuseWhatTheyCannotTake) {
   const std::string flat = replaced(kAxisymmetric, "name: ball\n    type: deformable", "name: ball\n    type: rigid");
   EXPECT_ERROR(error_of(flat), at(line_with(flat, "type: rigid")) + "bodies.0.type: ",
                "rigid bodies need a 3d scene");
+}
+
+// A rigid ball: type rigid with shape: {sphere}, no mesh.
+TEST_F(SceneLoader, RigidBallTakesASphereAndNoMesh) {
+  const std::string ball = R"(
+end_time: 1.0e-3
+time_step: {fixed: 1.0e-6}
+materials:
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0, 0, 0.02], radius: 0.01}}
+    translate: [0, 0, 0.001]
+    initial_velocity: [1, 0, -1]
+    initial_angular_velocity: [0, 5, 0]
+  - name: floor
+    type: surface
+    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
+contacts:
+  - {pair: [ball, floor], friction: 0.1}
+)";
+  const SceneDef def = load_scene(write(ball));
+  ASSERT_EQ(def.bodies[0].type, "rigid");
+  EXPECT_EQ(def.bodies[0].shape.kind, "sphere");
+  EXPECT_EQ(def.bodies[0].shape.center, Vec3(0, 0, 0.02));
+  EXPECT_EQ(def.bodies[0].shape.radius, 0.01);
+  EXPECT_EQ(def.bodies[0].translate, Vec3(0, 0, 0.001));
+  EXPECT_EQ(def.bodies[0].initial_angular_velocity, Vec3(0, 5, 0));
+  EXPECT_EQ(def.bodies[0].motion.kind, MotionDef::Kind::free);
+  // A shape or a mesh, not both.
+  const std::string both = replaced(ball, "    translate: [0, 0, 0.001]",
+                                    "    mesh: {generate: sphere, radius: 0.01, cells: {radial: 2}}");
+  EXPECT_ERROR(error_of(both), at(line_with(both, "mesh: {generate")) + "bodies.0.mesh: ",
+               "unknown key for type: rigid with a shape");
+  // Solid: no cavity.
+  const std::string hollow = replaced(ball, "radius: 0.01}}", "radius: 0.01, inside: true}}");
+  EXPECT_ERROR(error_of(hollow), at(line_with(hollow, "inside: true")) + "bodies.0.shape.sphere.inside: ",
+               "a rigid ball is solid");
+  // A radius is a length.
+  const std::string flat = replaced(ball, "radius: 0.01}}", "radius: 0}}");
+  EXPECT_ERROR(error_of(flat), at(line_with(flat, "radius: 0}}")) + "bodies.0.shape.sphere.radius: ",
+               "");
 }
 
 TEST_F(SceneLoader, BoundaryConditionNeedsExactlyOneOfFixAndVelocity) {

@@ -198,5 +198,138 @@ TEST(RigidBody, RigidOnDeformableConservesMomentum) {
   EXPECT_LT(max_error, 0.02);
 }
 
+// The same throws with the ball as a rigid ball (`shape: {sphere}`): an
+// exact sphere, I = 2/5 M R^2, so the closed forms hold exactly (to the
+// solve's tolerance): e_t = 1 - mu / tan(theta), omega' = 2.5 mu v_n / R,
+// and below the sliding limit v_t' = 5/7 v_t with the contact point at rest.
+const char* kRigidBall = R"(
+end_time: 3.0e-5
+time_step: {fixed: 1.0e-6}
+materials:
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0, 0, 0.010005], radius: 0.01}}
+    initial_velocity: [1.0, 0, -1.0]
+  - name: floor
+    type: surface
+    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
+contacts:
+  - {pair: [ball, floor], friction: 0.1}
+output: {frames: 0}
+)";
+
+TEST(RigidBody, RigidBallObliqueImpactMatchesTheClosedForms) {
+  const double v_n = 1.0, R = 0.01;
+  auto run = [&](double tan_theta, double mu) {
+    Rebound out;
+    const RunResult r = test::run_scene(
+        "rigid_ball_shape", kRigidBall,
+        {"bodies.0.initial_velocity.0=" + std::to_string(tan_theta), "contacts.0.friction=" + std::to_string(mu)},
+        [&](const Simulation& s) {
+          out.velocity = s.model().rigid[0].velocity;
+          out.omega = s.model().rigid[0].omega;
+          out.max_energy_error = s.energies().max_abs_error;
+        });
+    EXPECT_EQ(r.status, "completed") << r.diagnostic;
+    return out;
+  };
+  for (const double tan_theta : {1.0, 0.5}) {
+    const double mu = 0.1;
+    const Rebound b = run(tan_theta, mu);
+    std::printf("ball, tan theta %.2f: e_t %.9f (closed form %.9f), spin %.9f rad/s (closed form %.9f), "
+                "max |energy error| %.2g\n",
+                tan_theta, b.velocity.x() / tan_theta, 1 - mu / tan_theta, b.omega.y(), 2.5 * mu * v_n / R,
+                b.max_energy_error);
+    // One contact, solved exactly: 1e-9 relative is round-off over the
+    // sweeps (the meshed sphere's spin was +1.13% off, its inertia's).
+    EXPECT_NEAR(b.velocity.x() / tan_theta, 1 - mu / tan_theta, 1e-9);
+    EXPECT_NEAR(b.omega.y(), 2.5 * mu * v_n / R, 1e-9 * 2.5 * mu * v_n / R);
+    EXPECT_NEAR(b.velocity.z(), 0.0, 1e-9);
+    // The friction term includes the torque's work on the spin (the node
+    // is the centre): without it the balance would miss I omega^2 / 2.
+    EXPECT_LT(b.max_energy_error, 1e-12);
+  }
+  const Rebound b = run(1.0, 0.5);  // tan theta 1 < 3.5 mu: sticks
+  std::printf("ball, sticking: v_t' %.9f (5/7 = %.9f), contact point %.3g m/s\n", b.velocity.x(),
+              5.0 / 7.0, b.velocity.x() - b.omega.y() * R);
+  EXPECT_NEAR(b.velocity.x(), 5.0 / 7.0, 1e-9);
+  EXPECT_NEAR(b.velocity.x() - b.omega.y() * R, 0.0, 1e-9);
+}
+
+// A spinning rigid ball thrown obliquely onto a free deformable slab, with
+// friction: the impulses reach the ball's six degrees of freedom through
+// its contact points R from the centre. Nothing acts from outside, so the
+// linear momentum and the angular momentum about the origin (the slab's
+// nodes' m x x v, the ball's M c x V + I omega) are conserved through the
+// impact; the energy balance holds.
+const char* kBallDrop = R"(
+end_time: 2.0e-5
+materials:
+  al: {model: elastic, density: 2700, young: 70.0e9, poisson: 0.3}
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: slab
+    type: deformable
+    material: al
+    mesh: {generate: box, size: [0.02, 0.02, 0.005], cells: [10, 10, 3], origin: [0, 0, 0]}
+    element: hex8
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0.0103, 0.0097, 0.0100001], radius: 0.005}}
+    initial_velocity: [1.0, 0.5, -2.0]
+    initial_angular_velocity: [0, 300, 100]
+contacts:
+  - {pair: [ball, slab], friction: 0.3}
+output: {frames: 0}
+)";
+
+TEST(RigidBody, RigidBallOnDeformableConservesMomenta) {
+  Vec3 p0, p1, l0, l1;
+  double max_error = 0, fn_max = 0, ft_max = 0;
+  const RunResult r = test::run_scene("rigid_ball_drop", kBallDrop, {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    const Body& slab = m.bodies[0];
+    const RigidBody& rb = m.rigid[0];
+    // After the step's solve: V^{n+1/2}, omega^{n+1/2} and the nodes' v^{n+1/2}, at x^n.
+    Vec3 p = rb.mass * rb.velocity;
+    Vec3 l = rb.centre.cross(rb.mass * rb.velocity) + rb.rotation * rb.inertia0 * rb.rotation.transpose() * rb.omega;
+    for (int i = slab.first_node; i < slab.first_node + slab.node_count; ++i) {
+      p += m.state.mass[i] * m.state.v[i];
+      l += m.state.x[i].cross(m.state.mass[i] * m.state.v[i]);
+    }
+    if (s.times().step == 0) {
+      p0 = p;
+      l0 = l;
+    }
+    p1 = p;
+    l1 = l;
+    max_error = s.energies().max_abs_error;
+    fn_max = std::max(fn_max, m.contacts[0].normal_force);
+    ft_max = std::max(ft_max, m.contacts[0].tangential_force.norm());
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf("ball on deformable: momentum %.6g %.6g %.6g -> %.6g %.6g %.6g kg m/s; angular momentum "
+              "%.6g %.6g %.6g -> %.6g %.6g %.6g kg m^2/s; peak forces %.4g N normal, %.4g N tangential; "
+              "max |energy error| %.3g; relative changes %.2g, %.2g\n",
+              p0.x(), p0.y(), p0.z(), p1.x(), p1.y(), p1.z(), l0.x(), l0.y(), l0.z(), l1.x(), l1.y(), l1.z(),
+              fn_max, ft_max, max_error, (p1 - p0).norm() / p0.norm(), (l1 - l0).norm() / l0.norm());
+  EXPECT_GT(fn_max, 100.0);  // they did collide
+  EXPECT_GT(ft_max, 10.0);   // and rubbed
+  // Equal and opposite impulses: round-off of the sums.
+  EXPECT_NEAR((p1 - p0).norm(), 0.0, 1e-9 * p0.norm());
+  // Angular momentum: the ball's torque comes from the arm R n of its
+  // contact points. Measured 3.6e-9 of |L0| (not round-off: the impulses
+  // act at x^n and the sum mixes x^n with v^{n+1/2}); without the arm (the
+  // force at the centre) it is 1.4e-2, so 1e-6 tells the two apart.
+  EXPECT_NEAR((l1 - l0).norm(), 0.0, 1e-6 * l0.norm());
+  // Measured 1.1e-4 (5.2e-2 without the arm); the issue's bound for
+  // contact scenes is 2%.
+  EXPECT_LT(max_error, 0.02);
+}
+
 }  // namespace
 }  // namespace impact
