@@ -40,15 +40,39 @@ contacts:
 output: {frames: 0}
 )";
 
+// The same throws with the ball as a rigid ball (`shape: {sphere}`): an
+// exact sphere, I = 2/5 M R^2, so the closed forms hold exactly (to the
+// solve's tolerance): e_t = 1 - mu / tan(theta), omega' = 2.5 mu v_n / R,
+// and below the sliding limit v_t' = 5/7 v_t with the contact point at rest.
+const char* kRigidBall = R"(
+end_time: 3.0e-5
+time_step: {fixed: 1.0e-6}
+materials:
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0, 0, 0.010005], radius: 0.01}}
+    initial_velocity: [1.0, 0, -1.0]
+  - name: floor
+    type: surface
+    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
+contacts:
+  - {pair: [ball, floor], friction: 0.1}
+output: {frames: 0}
+)";
+
 struct Rebound {
   Vec3 velocity, omega;
   double max_energy_error = 0;
 };
 
-Rebound throw_ball(double tan_theta, double mu) {
+// Throws the ball of `scene` (kBall or kRigidBall) at tan(theta) = v_t / v_n.
+Rebound throw_ball(double tan_theta, double mu, const char* scene) {
   Rebound out;
   const RunResult r = test::run_scene(
-      "rigid_ball", kBall,
+      "rigid_ball", scene,
       {"bodies.0.initial_velocity.0=" + std::to_string(tan_theta), "contacts.0.friction=" + std::to_string(mu)},
       [&](const Simulation& s) {
         out.velocity = s.model().rigid[0].velocity;
@@ -62,7 +86,7 @@ Rebound throw_ball(double tan_theta, double mu) {
 TEST(RigidBody, ObliqueImpactInFullSlidingRebounds) {
   const double mu = 0.1, v_n = 1.0, R = 0.01;
   for (const double tan_theta : {1.0, 0.5}) {
-    const Rebound b = throw_ball(tan_theta, mu);
+    const Rebound b = throw_ball(tan_theta, mu, kBall);
     const double e_t = b.velocity.x() / tan_theta;
     const double expected = 1 - mu / tan_theta;
     std::printf("tan theta %.2f, mu %.2f: e_t %.6f (closed form %.6f), v_n' %.3g m/s, spin %.4f rad/s "
@@ -89,7 +113,7 @@ TEST(RigidBody, ObliqueImpactBelowTheSlidingLimitSticks) {
   // and the mesh's I / (M R^2) = 0.3955 (radial 8) gives 0.7166, measured
   // (the 1% bound holds both). The contact point's velocity v_t - omega R
   // is zero.
-  const Rebound b = throw_ball(1.0, 0.5);
+  const Rebound b = throw_ball(1.0, 0.5, kBall);
   std::printf("sticking: v_t' %.5f (5/7 = %.5f), contact point %.3g m/s\n", b.velocity.x(), 5.0 / 7.0,
               b.velocity.x() - b.omega.y() * 0.01);
   EXPECT_NEAR(b.velocity.x(), 5.0 / 7.0, 0.01 * 5.0 / 7.0);
@@ -198,47 +222,12 @@ TEST(RigidBody, RigidOnDeformableConservesMomentum) {
   EXPECT_LT(max_error, 0.02);
 }
 
-// The same throws with the ball as a rigid ball (`shape: {sphere}`): an
-// exact sphere, I = 2/5 M R^2, so the closed forms hold exactly (to the
-// solve's tolerance): e_t = 1 - mu / tan(theta), omega' = 2.5 mu v_n / R,
-// and below the sliding limit v_t' = 5/7 v_t with the contact point at rest.
-const char* kRigidBall = R"(
-end_time: 3.0e-5
-time_step: {fixed: 1.0e-6}
-materials:
-  steel: {model: rigid, density: 7800}
-bodies:
-  - name: ball
-    type: rigid
-    material: steel
-    shape: {sphere: {center: [0, 0, 0.010005], radius: 0.01}}
-    initial_velocity: [1.0, 0, -1.0]
-  - name: floor
-    type: surface
-    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
-contacts:
-  - {pair: [ball, floor], friction: 0.1}
-output: {frames: 0}
-)";
 
 TEST(RigidBody, RigidBallObliqueImpactMatchesTheClosedForms) {
   const double v_n = 1.0, R = 0.01;
-  auto run = [&](double tan_theta, double mu) {
-    Rebound out;
-    const RunResult r = test::run_scene(
-        "rigid_ball_shape", kRigidBall,
-        {"bodies.0.initial_velocity.0=" + std::to_string(tan_theta), "contacts.0.friction=" + std::to_string(mu)},
-        [&](const Simulation& s) {
-          out.velocity = s.model().rigid[0].velocity;
-          out.omega = s.model().rigid[0].omega;
-          out.max_energy_error = s.energies().max_abs_error;
-        });
-    EXPECT_EQ(r.status, "completed") << r.diagnostic;
-    return out;
-  };
   for (const double tan_theta : {1.0, 0.5}) {
     const double mu = 0.1;
-    const Rebound b = run(tan_theta, mu);
+    const Rebound b = throw_ball(tan_theta, mu, kRigidBall);
     std::printf("ball, tan theta %.2f: e_t %.9f (closed form %.9f), spin %.9f rad/s (closed form %.9f), "
                 "max |energy error| %.2g\n",
                 tan_theta, b.velocity.x() / tan_theta, 1 - mu / tan_theta, b.omega.y(), 2.5 * mu * v_n / R,
@@ -252,7 +241,7 @@ TEST(RigidBody, RigidBallObliqueImpactMatchesTheClosedForms) {
     // is the centre): without it the balance would miss I omega^2 / 2.
     EXPECT_LT(b.max_energy_error, 1e-12);
   }
-  const Rebound b = run(1.0, 0.5);  // tan theta 1 < 3.5 mu: sticks
+  const Rebound b = throw_ball(1.0, 0.5, kRigidBall);  // tan theta 1 < 3.5 mu: sticks
   std::printf("ball, sticking: v_t' %.9f (5/7 = %.9f), contact point %.3g m/s\n", b.velocity.x(),
               5.0 / 7.0, b.velocity.x() - b.omega.y() * R);
   EXPECT_NEAR(b.velocity.x(), 5.0 / 7.0, 1e-9);
