@@ -53,8 +53,9 @@
 // ~R of the contact, so its centre of mass approaches the wall by less at a
 // given force (the half-space's far field at depth R alone, Boussinesq's
 // u_z = F (1 + nu) (3 - 2 nu) / (2 pi E R) on the axis, Johnson, Contact
-// Mechanics, 1985, Sec. 3.2, is 4% of delta_H at the peak). The correction is of order
-// F / (E R delta_H) ~ a / R, 0.117 here. finite_ball.hpp computes it: Hertz's
+// Mechanics, 1985, Sec. 3.2, is 4% of delta_H at the peak). The correction
+// is of order F / (E R delta_H) ~ a / R, 0.117 here. finite_ball.hpp
+// computes it: Hertz's
 // own quasi-static impact, linear elastic, on the finite ball (its own mesh,
 // element and solver; FiniteBallReference below). It gives Hertz's figures
 // where a / R -> 0 (+0.4% peak at 0.01 m/s, a / R = 0.007), and at 10 m/s
