@@ -591,8 +591,9 @@ Model build_model(const SceneDef& def) {
       const int ball = a_ball ? a : b, other = a_ball ? b : a;
       if (a == b) throw SceneError(cd.where, "a rigid ball has no self-contact");
       if (m.bodies[other].type == "rigid")
-        throw SceneError(cd.where, "contact between two rigid bodies ('" + cd.a + "' and '" + cd.b +
-                                       "') is not implemented (one of them can be a type: surface)");
+        throw SceneError(cd.where,
+                         "contact between two rigid bodies ('" + cd.a + "' and '" + cd.b +
+                             "') is not implemented (one of them can be a type: surface)");
       p.kind = ContactPair::Kind::ball;
       p.a = other;
       p.b = ball;

@@ -138,8 +138,8 @@ void describe(const Simulation& sim, std::ostream& out) {
   for (const Body& b : m.bodies) {
     out << "  " << b.name << ": " << b.type;
     if (b.ball_radius > 0) {
-      out << " ball, radius " << fmt(b.ball_radius) << " m, mass " << fmt(m.state.mass[b.first_node])
-          << " kg";
+      out << " ball, radius " << fmt(b.ball_radius) << " m, mass "
+          << fmt(m.state.mass[b.first_node]) << " kg";
     } else if (b.type != "surface") {
       int ne = 0;
       std::string type;
@@ -185,7 +185,8 @@ void describe(const Simulation& sim, std::ostream& out) {
     out << "  " << p.name << ": " << (p.penalty ? "penalty (scale " + fmt(p.penalty_scale) + ")" : std::string("bipotential"))
         << ", friction " << fmt(p.mu);
     if (p.orthotropic) out << " / " << fmt(p.mu2) << " (orthotropic)";
-    if (p.kind == ContactPair::Kind::bodies) out << (p.a == p.b ? ", self-contact" : ", two-pass node-to-facet");
+    if (p.kind == ContactPair::Kind::bodies)
+      out << (p.a == p.b ? ", self-contact" : ", two-pass node-to-facet");
     if (p.kind == ContactPair::Kind::ball) out << ", nodes on the ball";
     out << "\n";
   }

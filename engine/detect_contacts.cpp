@@ -62,7 +62,8 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
       if (c[0] && c[1] && c[2]) continue;  // fully constrained: nothing to solve
       SurfacePoint sp = surf.surface.project(s.x[i]);
       sp.gap -= radius;
-      const Vec3 v = radius > 0 ? ball_point_velocity(m, i, -radius * sp.normal) : Vec3(s.v_star[i]);
+      const Vec3 v =
+          radius > 0 ? ball_point_velocity(m, i, -radius * sp.normal) : Vec3(s.v_star[i]);
       const double un = (v - surf.velocity).dot(sp.normal);
       if (sp.gap + st.dt_next * un < 0) out.push_back({p, i, sp.normal, sp.gap, surf.velocity});
     }

@@ -144,8 +144,8 @@ struct BodyDef {
   Vec3 translate = Vec3::Zero();
   Vec3 initial_velocity = Vec3::Zero();
   Vec3 initial_angular_velocity = Vec3::Zero();
-  ShapeDef shape;     // surfaces, and rigid balls (a sphere)
-  MotionDef motion;   // surfaces and rigid bodies
+  ShapeDef shape;    // surfaces, and rigid balls (a sphere)
+  MotionDef motion;  // surfaces and rigid bodies
   SourceRef where;
 };
 

@@ -336,7 +336,8 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   };
   auto relative_velocity = [&](const ContactPoint& cp) {
     Vec3 u = rigid.velocity(cp.node, -cp.normal) - cp.surface_velocity;
-    for (int i = 0; i < cp.masters; ++i) u -= cp.N[i] * rigid.velocity(cp.master_node[i], cp.normal);
+    for (int i = 0; i < cp.masters; ++i)
+      u -= cp.N[i] * rigid.velocity(cp.master_node[i], cp.normal);
     return u;
   };
   // Warm start (DESIGN.md): each contact begins with the impulse its (pair,

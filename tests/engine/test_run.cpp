@@ -171,7 +171,8 @@ output:
   const std::string h1 = slurp(dir / "1" / "history.csv"), h2 = slurp(dir / "2" / "history.csv");
   EXPECT_GT(h1.size(), 2000u);
   EXPECT_EQ(h1, h2);
-  for (const char* frame : {"base_000001.vtu", "block_000001.vtu", "weight_000001.vtu", "ball_000001.vtu"})
+  for (const char* frame :
+       {"base_000001.vtu", "block_000001.vtu", "weight_000001.vtu", "ball_000001.vtu"})
     EXPECT_EQ(slurp(dir / "1" / "frames" / frame), slurp(dir / "2" / "frames" / frame)) << frame;
   // The contacts were there: both pairs pushed.
   EXPECT_NE(h1.find("block~base.fn"), std::string::npos);

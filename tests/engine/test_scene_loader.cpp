@@ -632,18 +632,20 @@ contacts:
   EXPECT_EQ(def.bodies[0].initial_angular_velocity, Vec3(0, 5, 0));
   EXPECT_EQ(def.bodies[0].motion.kind, MotionDef::Kind::free);
   // A shape or a mesh, not both.
-  const std::string both = replaced(ball, "    translate: [0, 0, 0.001]",
-                                    "    mesh: {generate: sphere, radius: 0.01, cells: {radial: 2}}");
+  const std::string both =
+      replaced(ball, "    translate: [0, 0, 0.001]",
+               "    mesh: {generate: sphere, radius: 0.01, cells: {radial: 2}}");
   EXPECT_ERROR(error_of(both), at(line_with(both, "mesh: {generate")) + "bodies.0.mesh: ",
                "unknown key for type: rigid with a shape");
   // Solid: no cavity.
   const std::string hollow = replaced(ball, "radius: 0.01}}", "radius: 0.01, inside: true}}");
-  EXPECT_ERROR(error_of(hollow), at(line_with(hollow, "inside: true")) + "bodies.0.shape.sphere.inside: ",
+  EXPECT_ERROR(error_of(hollow),
+               at(line_with(hollow, "inside: true")) + "bodies.0.shape.sphere.inside: ",
                "a rigid ball is solid");
   // A radius is a length.
   const std::string flat = replaced(ball, "radius: 0.01}}", "radius: 0}}");
-  EXPECT_ERROR(error_of(flat), at(line_with(flat, "radius: 0}}")) + "bodies.0.shape.sphere.radius: ",
-               "");
+  EXPECT_ERROR(error_of(flat),
+               at(line_with(flat, "radius: 0}}")) + "bodies.0.shape.sphere.radius: ", "");
 }
 
 TEST_F(SceneLoader, BoundaryConditionNeedsExactlyOneOfFixAndVelocity) {

@@ -191,7 +191,8 @@ std::vector<FiniteBall::Point> FiniteBall::impact(double speed, double first, do
       if (change < 1e-13 * force) break;
       if (sweep == 100000) throw std::runtime_error("FiniteBall: contact problem did not converge");
     }
-    if (reaction[nc - 1] > 0) throw std::runtime_error("FiniteBall: contact reaches the last candidate");
+    if (reaction[nc - 1] > 0)
+      throw std::runtime_error("FiniteBall: contact reaches the last candidate");
     double approach = -force * com_body_;
     int contacts = 1;  // the pole
     for (int c = 0; c < nc; ++c) {
@@ -202,12 +203,15 @@ std::vector<FiniteBall::Point> FiniteBall::impact(double speed, double first, do
             contacts, 0};
     const Point last = curve.empty() ? Point{0, 0, 0, 1, 0} : curve.back();
     const double step = 0.5 * (p.force + last.force) * (p.approach - last.approach);
-    auto speed_at = [&](double w) { return std::sqrt(std::max(0.0, speed * speed - 2 * w / mass_)); };
+    auto speed_at = [&](double w) {
+      return std::sqrt(std::max(0.0, speed * speed - 2 * w / mass_));
+    };
     const double v0 = speed_at(work);
     if (work + step >= kinetic) {
       // The peak within this load step, linear in the work.
       const double s = (kinetic - work) / step;
-      p = {last.force + s * (p.force - last.force), last.approach + s * (p.approach - last.approach),
+      p = {last.force + s * (p.force - last.force),
+           last.approach + s * (p.approach - last.approach),
            last.hertz_approach + s * (p.hertz_approach - last.hertz_approach), p.contact_nodes, 0};
       p.time = last.time + 2 * (p.approach - last.approach) / v0;
       curve.push_back(p);

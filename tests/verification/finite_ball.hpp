@@ -68,11 +68,11 @@ class FiniteBall {
  private:
   double radius_, young_, poisson_, mass_ = 0;
   std::vector<double> x_, z_;
-  std::vector<int> candidates_;          // node ids, from the pole outwards
-  std::vector<double> flexibility_;      // u_z at candidate c from a unit load at d (c-major)
-  std::vector<double> body_;             // u_z at candidate c from a unit total body force
-  std::vector<double> com_contact_;      // centre-of-mass u_z from a unit load at d
-  double com_body_ = 0;                  // centre-of-mass u_z from a unit total body force
+  std::vector<int> candidates_;      // node ids, from the pole outwards
+  std::vector<double> flexibility_;  // u_z at candidate c from a unit load at d (c-major)
+  std::vector<double> body_;         // u_z at candidate c from a unit total body force
+  std::vector<double> com_contact_;  // centre-of-mass u_z from a unit load at d
+  double com_body_ = 0;              // centre-of-mass u_z from a unit total body force
 };
 
 }  // namespace impact::test

@@ -301,9 +301,11 @@ TEST(Hertz, FiniteBallReference) {
   {
     const FiniteBall small(kRadius, 48.0e9, 0.2, kDensity, {2e-6, 1.1, 0.04}, 0.3e-3);
     const FiniteBall::Point peak = small.impact(0.01, 0.01).back();
-    std::printf("0.01 m/s: quasi-static peak %.5g N against Hertz %.5g N (%+.2f%%), t_c %.5g us (%+.2f%%)\n",
-                peak.force, small.hertz_peak(0.01), 100 * (peak.force / small.hertz_peak(0.01) - 1),
-                2e6 * peak.time, 100 * (2 * peak.time / small.hertz_duration(0.01) - 1));
+    std::printf(
+        "0.01 m/s: quasi-static peak %.5g N against Hertz %.5g N (%+.2f%%), t_c %.5g us "
+        "(%+.2f%%)\n",
+        peak.force, small.hertz_peak(0.01), 100 * (peak.force / small.hertz_peak(0.01) - 1),
+        2e6 * peak.time, 100 * (2 * peak.time / small.hertz_duration(0.01) - 1));
     // 1%: the finite-ball correction is still there, ~ a / R: +5.5% at a / R
     // = 0.117 scales to +0.34% at 0.007 (measured +0.42% and -0.21%).
     EXPECT_NEAR(peak.force, small.hertz_peak(0.01), 0.01 * small.hertz_peak(0.01));
@@ -315,14 +317,16 @@ TEST(Hertz, FiniteBallReference) {
   const std::vector<FiniteBall::Point> c = coarse.impact(kSpeed), f = finite_ball().impact(kSpeed);
   for (std::size_t i = 0; i < f.size(); i += 100)
     std::printf("F %8.1f N  a_H / R %.4f  delta / delta_H %.5f  F / F_H(delta) %.5f  nodes %d\n",
-                f[i].force, std::sqrt(f[i].hertz_approach / kRadius), f[i].approach / f[i].hertz_approach,
+                f[i].force, std::sqrt(f[i].hertz_approach / kRadius),
+                f[i].approach / f[i].hertz_approach,
                 std::pow(f[i].hertz_approach / f[i].approach, 1.5), f[i].contact_nodes);
   const double hertz = finite_ball().hertz_peak(kSpeed);
-  std::printf("10 m/s: quasi-static peak %.5g N (%d nodes), %.5g N (%d nodes) against Hertz %.5g N "
-              "(%+.2f%%); t_c %.5g us (%+.2f%%)\n",
-              c.back().force, coarse.node_count(), f.back().force, finite_ball().node_count(), hertz,
-              100 * (f.back().force / hertz - 1), 2e6 * f.back().time,
-              100 * (2 * f.back().time / finite_ball().hertz_duration(kSpeed) - 1));
+  std::printf(
+      "10 m/s: quasi-static peak %.5g N (%d nodes), %.5g N (%d nodes) against Hertz %.5g N "
+      "(%+.2f%%); t_c %.5g us (%+.2f%%)\n",
+      c.back().force, coarse.node_count(), f.back().force, finite_ball().node_count(), hertz,
+      100 * (f.back().force / hertz - 1), 2e6 * f.back().time,
+      100 * (2 * f.back().time / finite_ball().hertz_duration(kSpeed) - 1));
   // Converged: halving the cells moves the peak by 0.08% (measured; a
   // finer mesh still, 24,090 nodes, gives 11,275 N); 0.3% is a quarter of
   // the room AxisymmetricPeakForce leaves the engine.

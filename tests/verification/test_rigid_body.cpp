@@ -71,14 +71,14 @@ struct Rebound {
 // Throws the ball of `scene` (kBall or kRigidBall) at tan(theta) = v_t / v_n.
 Rebound throw_ball(double tan_theta, double mu, const char* scene) {
   Rebound out;
-  const RunResult r = test::run_scene(
-      "rigid_ball", scene,
-      {"bodies.0.initial_velocity.0=" + std::to_string(tan_theta), "contacts.0.friction=" + std::to_string(mu)},
-      [&](const Simulation& s) {
-        out.velocity = s.model().rigid[0].velocity;
-        out.omega = s.model().rigid[0].omega;
-        out.max_energy_error = s.energies().max_abs_error;
-      });
+  const RunResult r = test::run_scene("rigid_ball", scene,
+                                      {"bodies.0.initial_velocity.0=" + std::to_string(tan_theta),
+                                       "contacts.0.friction=" + std::to_string(mu)},
+                                      [&](const Simulation& s) {
+                                        out.velocity = s.model().rigid[0].velocity;
+                                        out.omega = s.model().rigid[0].omega;
+                                        out.max_energy_error = s.energies().max_abs_error;
+                                      });
   EXPECT_EQ(r.status, "completed") << r.diagnostic;
   return out;
 }
@@ -222,16 +222,16 @@ TEST(RigidBody, RigidOnDeformableConservesMomentum) {
   EXPECT_LT(max_error, 0.02);
 }
 
-
 TEST(RigidBody, RigidBallObliqueImpactMatchesTheClosedForms) {
   const double v_n = 1.0, R = 0.01;
   for (const double tan_theta : {1.0, 0.5}) {
     const double mu = 0.1;
     const Rebound b = throw_ball(tan_theta, mu, kRigidBall);
-    std::printf("ball, tan theta %.2f: e_t %.9f (closed form %.9f), spin %.9f rad/s (closed form %.9f), "
-                "max |energy error| %.2g\n",
-                tan_theta, b.velocity.x() / tan_theta, 1 - mu / tan_theta, b.omega.y(), 2.5 * mu * v_n / R,
-                b.max_energy_error);
+    std::printf(
+        "ball, tan theta %.2f: e_t %.9f (closed form %.9f), spin %.9f rad/s (closed form %.9f), "
+        "max |energy error| %.2g\n",
+        tan_theta, b.velocity.x() / tan_theta, 1 - mu / tan_theta, b.omega.y(), 2.5 * mu * v_n / R,
+        b.max_energy_error);
     // One contact, solved exactly: 1e-9 relative is round-off over the
     // sweeps (the meshed sphere's spin was +1.13% off, its inertia's).
     EXPECT_NEAR(b.velocity.x() / tan_theta, 1 - mu / tan_theta, 1e-9);
@@ -285,7 +285,8 @@ TEST(RigidBody, RigidBallOnDeformableConservesMomenta) {
     const RigidBody& rb = m.rigid[0];
     // After the step's solve: V^{n+1/2}, omega^{n+1/2} and the nodes' v^{n+1/2}, at x^n.
     Vec3 p = rb.mass * rb.velocity;
-    Vec3 l = rb.centre.cross(rb.mass * rb.velocity) + rb.rotation * rb.inertia0 * rb.rotation.transpose() * rb.omega;
+    Vec3 l = rb.centre.cross(rb.mass * rb.velocity) +
+             rb.rotation * rb.inertia0 * rb.rotation.transpose() * rb.omega;
     for (int i = slab.first_node; i < slab.first_node + slab.node_count; ++i) {
       p += m.state.mass[i] * m.state.v[i];
       l += m.state.x[i].cross(m.state.mass[i] * m.state.v[i]);
@@ -301,11 +302,13 @@ TEST(RigidBody, RigidBallOnDeformableConservesMomenta) {
     ft_max = std::max(ft_max, m.contacts[0].tangential_force.norm());
   });
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
-  std::printf("ball on deformable: momentum %.6g %.6g %.6g -> %.6g %.6g %.6g kg m/s; angular momentum "
-              "%.6g %.6g %.6g -> %.6g %.6g %.6g kg m^2/s; peak forces %.4g N normal, %.4g N tangential; "
-              "max |energy error| %.3g; relative changes %.2g, %.2g\n",
-              p0.x(), p0.y(), p0.z(), p1.x(), p1.y(), p1.z(), l0.x(), l0.y(), l0.z(), l1.x(), l1.y(), l1.z(),
-              fn_max, ft_max, max_error, (p1 - p0).norm() / p0.norm(), (l1 - l0).norm() / l0.norm());
+  std::printf(
+      "ball on deformable: momentum %.6g %.6g %.6g -> %.6g %.6g %.6g kg m/s; angular momentum "
+      "%.6g %.6g %.6g -> %.6g %.6g %.6g kg m^2/s; peak forces %.4g N normal, %.4g N tangential; "
+      "max |energy error| %.3g; relative changes %.2g, %.2g\n",
+      p0.x(), p0.y(), p0.z(), p1.x(), p1.y(), p1.z(), l0.x(), l0.y(), l0.z(), l1.x(), l1.y(),
+      l1.z(), fn_max, ft_max, max_error, (p1 - p0).norm() / p0.norm(),
+      (l1 - l0).norm() / l0.norm());
   EXPECT_GT(fn_max, 100.0);  // they did collide
   EXPECT_GT(ft_max, 10.0);   // and rubbed
   // Equal and opposite impulses: round-off of the sums.
