@@ -4,7 +4,8 @@
 // rule on the last position increment (Belytschko, Liu & Moran 2000,
 // Sec. 6.2.3):  W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n),
 // x^n - x^{n-1} = dt_{n-1/2} v^{n-1/2}. Kinetic energy from the velocity at
-// t^n (velocity_at_n, stages.hpp). Because these are measured differently from the
+// t^n (velocity_at_n, stages.hpp); a free rigid body's in the product form
+// of its half steps (below). Because these are measured differently from the
 // kinetic change, their sum drifts when the integration goes wrong: an
 // unstable run shows as a growing energy_error.
 //
@@ -85,12 +86,21 @@ void account_energy(Model& m, const StepTimes& st, Energies& e) {
     for (const RigidBody& rb : m.rigid) {
       if (rb.body != b) continue;
       // A free rigid body's kinetic energy from its own mass and inertia
-      // (the nodes' lumped masses only approximate the inertia), at t^n as
-      // velocity_at_n weighs the half steps (at t = 0: the initial motion).
-      const double w = st.dt_prev > 0 && st.dt_n > 0 ? 0.5 * st.dt_prev / st.dt_n : 0.0;
-      const Vec3 V = rb.velocity_old + w * (rb.velocity - rb.velocity_old);
-      const Vec3 omega = rb.omega_old + w * (rb.omega - rb.omega_old);
-      sm[0] = rb.kinetic_energy(V, omega);
+      // (the nodes' lumped masses only approximate the inertia), at t^n in
+      // the product form of the two half steps, 1/2 M V^{n-1/2} . V^{n+1/2}
+      // + 1/2 omega^{n-1/2} . I omega^{n+1/2} (at t = 0: the initial
+      // motion). With the trapezoidal work of the forces this is the
+      // energy central difference conserves exactly: K^n - K^{n-1} =
+      // 1/2 V^{n-1/2} . (P^{n-1} + P^n) is the work of the impulses P at
+      // t^{n-1} and t^n over dx = dt V^{n-1/2}, for constant steps. The
+      // interpolated v^n of velocity_at_n is off by M |dV|^2 / 8 at an
+      // impulse dV: a whole body stopped at once (a rigid ball landing) would
+      // show a quarter of its kinetic energy as a one-step balance error,
+      // enough to trip the 10% stop, where a deformable body's nodes arrive a
+      // few at a time.
+      sm[0] = st.dt_prev > 0
+                  ? rb.kinetic_energy_product(rb.velocity_old, rb.velocity, rb.omega_old, rb.omega)
+                  : rb.kinetic_energy(rb.velocity_old, rb.omega_old);
       // A ball's contact torque (tangential forces R from its centre node)
       // works on its rotation, by the same trapezoid (at t = 0: the impulse
       // on the mean spin), as friction: the normal force has no arm.

@@ -85,13 +85,7 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
     for (int b : {c.a, c.b}) {
       if (std::find(bodies_.begin(), bodies_.end(), b) != bodies_.end()) continue;
       const Body& body = m.bodies[b];
-      std::vector<int> conn;
-      ElementType type = ElementType::hex8;
-      for (int bi : body.batches) {
-        type = m.batches[bi].type;
-        for (int n : m.batches[bi].conn) conn.push_back(n - body.first_node);
-      }
-      broadphase::BodySurface s{b, broadphase::extract_boundary(boundary_type(type), conn)};
+      broadphase::BodySurface s{b, body_boundary(m, body)};
       // The smallest facet edge sets the margin and the depth limit; the
       // mean one says which surface is the finer.
       double sum = 0;

@@ -38,6 +38,18 @@ inline broadphase::VolumeType boundary_type(ElementType t) {
   return broadphase::VolumeType::hex8;
 }
 
+// The boundary facets of a body's elements, in body-local node ids (one
+// element family per body).
+inline broadphase::Surface body_boundary(const Model& m, const Body& body) {
+  std::vector<int> conn;
+  ElementType type = ElementType::hex8;
+  for (int bi : body.batches) {
+    type = m.batches[bi].type;
+    for (int n : m.batches[bi].conn) conn.push_back(n - body.first_node);
+  }
+  return broadphase::extract_boundary(boundary_type(type), conn);
+}
+
 class BodyContactSearch {
  public:
   // Builds the boundary surfaces of every deformable body that a body pair

@@ -597,6 +597,7 @@ Model build_model(const SceneDef& def) {
       p.kind = ContactPair::Kind::ball;
       p.a = other;
       p.b = ball;
+      p.ball_facets = body_boundary(m, m.bodies[other]).facets;
     } else if (a_def && b_def) {
       p.kind = ContactPair::Kind::bodies;
       p.a = a;

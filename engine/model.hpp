@@ -143,6 +143,11 @@ struct RigidBody {
   double kinetic_energy(const Vec3& V, const Vec3& w) const {
     return 0.5 * mass * V.squaredNorm() + 0.5 * w.dot(rotation * inertia0 * rotation.transpose() * w);
   }
+  // 1/2 M Va . Vb + 1/2 wa . I wb (the balance's product form, account_energy.cpp).
+  double kinetic_energy_product(const Vec3& Va, const Vec3& Vb, const Vec3& wa,
+                                const Vec3& wb) const {
+    return 0.5 * mass * Va.dot(Vb) + 0.5 * wa.dot(rotation * inertia0 * rotation.transpose() * wb);
+  }
 };
 
 struct ContactPair {
@@ -151,6 +156,9 @@ struct ContactPair {
   // ball: a deformable body's nodes (a) against a rigid ball (b).
   enum class Kind { surface, bodies, ball };
   Kind kind = Kind::surface;
+  // Kind::ball: body a's boundary facets (body-local node ids, -1 padded),
+  // which the ball meets between their nodes (detect_contacts.cpp).
+  std::vector<std::array<int, 4>> ball_facets;
   int a = 0;
   int b = 0;
   double mu = 0;          // Coulomb coefficient (mu1 when orthotropic)

@@ -342,9 +342,15 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   };
   // Warm start (DESIGN.md): each contact begins with the impulse its (pair,
   // slave node) had in the last step, scaled to this step's length, applied
-  // to the velocities before the sweeps.
-  auto key = [](const ContactPoint& cp) {
-    return (static_cast<std::uint64_t>(cp.pair) << 40) | static_cast<std::uint64_t>(cp.node);
+  // to the velocities before the sweeps. A rigid ball's contacts against a
+  // body's facets share their slave (the centre): they are told apart by
+  // their first master node.
+  auto key = [&](const ContactPoint& cp) {
+    const std::uint64_t pair = static_cast<std::uint64_t>(cp.pair) << 40;
+    if (m.contacts[cp.pair].kind == ContactPair::Kind::ball &&
+        m.bodies[m.contacts[cp.pair].b].first_node == cp.node)
+      return pair | (std::uint64_t{1} << 39) | static_cast<std::uint64_t>(cp.master_node[0]);
+    return pair | static_cast<std::uint64_t>(cp.node);
   };
   const double scale = m.last_contact_dt > 0 ? st.dt_n / m.last_contact_dt : 0.0;
   if (scale > 0) {

@@ -114,7 +114,8 @@ inline Vec3 velocity_at_n(const NodalState& s, const StepTimes& st, int i) {
 
 // The balance of SCENE.md at t^n (Belytschko, Liu & Moran 2000, Sec. 6.2.3):
 // W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n) for internal,
-// hourglass and external forces; kinetic energy from v^n.
+// hourglass and external forces; kinetic energy from v^n (a free rigid
+// body's: 1/2 M V^{n-1/2} . V^{n+1/2} + 1/2 omega^{n-1/2} . I omega^{n+1/2}).
 void account_energy(Model& m, const StepTimes& st, Energies& e);
 
 }  // namespace impact

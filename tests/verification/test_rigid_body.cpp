@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <string>
 
+#include "contact_geometry.hpp"
 #include "verification_support.hpp"
 
 namespace impact {
@@ -118,6 +119,31 @@ TEST(RigidBody, ObliqueImpactBelowTheSlidingLimitSticks) {
               b.velocity.x() - b.omega.y() * 0.01);
   EXPECT_NEAR(b.velocity.x(), 5.0 / 7.0, 0.01 * 5.0 / 7.0);
   EXPECT_NEAR(b.velocity.x() - b.omega.y() * 0.01, 0.0, 1e-5);
+}
+
+// A rigid body that lands after the energy check's first 20 steps: its
+// whole normal momentum stops in one step. The balance takes its kinetic
+// energy in the product form of the half steps (account_energy.cpp), which
+// the trapezoidal work of an impulse matches exactly; the interpolated
+// velocity at t^n would show a quarter of the landing energy as a one-step
+// error (measured 12.9% here: the run was stopped as unstable at the
+// landing, step 100). Both balls, 100 um above the floor at 1 m/s.
+TEST(RigidBody, LandingAfterTheFirstStepsKeepsTheBalance) {
+  for (const char* scene : {kBall, kRigidBall}) {
+    Rebound b;
+    const std::string lift = scene == kBall ? "bodies.0.mesh.origin=[0, 0, 0.0101]"
+                                            : "bodies.0.shape.sphere.center=[0, 0, 0.0101]";
+    const RunResult r = test::run_scene("rigid_landing", scene, {lift, "end_time=2.0e-4"},
+                                        [&](const Simulation& s) {
+                                          b.velocity = s.model().rigid[0].velocity;
+                                          b.max_energy_error = s.energies().max_abs_error;
+                                        });
+    ASSERT_EQ(r.status, "completed") << r.diagnostic;
+    std::printf("%s landing at step 100: e_t %.6f, max |energy error| %.2g\n",
+                scene == kBall ? "meshed" : "analytic", b.velocity.x(), b.max_energy_error);
+    EXPECT_NEAR(b.velocity.x(), 0.9, 1e-5);  // it did land (e_t of the throws above)
+    EXPECT_LT(b.max_energy_error, 1e-9);     // exact, to round-off
+  }
 }
 
 const char* kBox = R"(
@@ -318,8 +344,79 @@ TEST(RigidBody, RigidBallOnDeformableConservesMomenta) {
   // act at x^n and the sum mixes x^n with v^{n+1/2}); without the arm (the
   // force at the centre) it is 1.4e-2, so 1e-6 tells the two apart.
   EXPECT_NEAR((l1 - l0).norm(), 0.0, 1e-6 * l0.norm());
-  // Measured 1.1e-4 (5.2e-2 without the arm); the issue's bound for
+  // Measured 2.6e-4 (5.2e-2 without the arm); the issue's bound for
   // contact scenes is 2%.
+  EXPECT_LT(max_error, 0.02);
+}
+
+// A ball much smaller than the elements it strikes: R = 1 mm on a face of
+// 10 mm hex8 (hex8_full: one-point hex8 this coarse, struck at a face's
+// middle, loses 1% of the energy to its hourglass control's accounting),
+// between the face's nodes. The body's nodes never reach the
+// sphere; the ball's own contact point against the facet (the second pass
+// of detect_contacts.cpp) is what stops it. Checked at every step: the
+// ball's distance to that facet less R (exact closest point on the
+// bilinear face) never below -0.1 um, i.e. the second-order error of the
+// velocity-level gap (dt v)^2 / L ~ 1e-4 um plus the sweep tolerance; and
+// the ball is stopped.
+const char* kSmallBall = R"(
+end_time: 1.2e-4
+materials:
+  al: {model: elastic, density: 2700, young: 70.0e9, poisson: 0.3}
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: slab
+    type: deformable
+    material: al
+    mesh: {generate: box, size: [0.02, 0.02, 0.004], cells: [2, 2, 1], origin: [0, 0, 0]}
+    element: hex8_full
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0.004, 0.0055, 0.0051], radius: 0.001}}
+    initial_velocity: [0.5, 0, -2.0]
+contacts:
+  - {pair: [ball, slab], friction: 0.2}
+output: {frames: 0}
+)";
+
+TEST(RigidBody, SmallRigidBallMeetsAFacetBetweenItsNodes) {
+  double lowest = 1, max_error = 0, fn_max = 0, vz_end = 0;
+  Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();
+  const RunResult r = test::run_scene("small_ball", kSmallBall, {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    const Body& slab = m.bodies[0];
+    const RigidBody& rb = m.rigid[0];
+    // The top face of the cell under the ball: the slab's top nodes at
+    // x, y in {0, 0.01} (box nodes: x fastest, then y, then z; 3 x 3 x 2).
+    const int top = slab.first_node + 9;
+    const Vec3 corners[4] = {m.state.x[top + 0], m.state.x[top + 1], m.state.x[top + 4],
+                             m.state.x[top + 3]};
+    const ClosestPoint q = closest_point(rb.centre, std::span<const Vec3>(corners, 4));
+    lowest = std::min(lowest, q.gap - 0.001);
+    Vec3 p = rb.mass * rb.velocity;
+    for (int i = slab.first_node; i < slab.first_node + slab.node_count; ++i)
+      p += m.state.mass[i] * m.state.v[i];
+    if (s.times().step == 0) p0 = p;
+    p1 = p;
+    max_error = s.energies().max_abs_error;
+    fn_max = std::max(fn_max, m.contacts[0].normal_force);
+    vz_end = rb.velocity.z();
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf(
+      "small ball: lowest gap to the facet %.3g m, peak force %.4g N, final v_z %.4g m/s, "
+      "momentum change %.2g, max |energy error| %.3g\n",
+      lowest, fn_max, vz_end, (p1 - p0).norm() / p0.norm(), max_error);
+  EXPECT_GT(fn_max, 10.0);  // it struck
+  EXPECT_GT(lowest, -1e-7);
+  // Stopped: the normal impact is inelastic at the velocity level, and the
+  // free slab (130 times the ball's mass) moves on with it at 0.015 m/s.
+  EXPECT_GT(vz_end, -0.05 * 2.0);
+  EXPECT_NEAR((p1 - p0).norm(), 0.0, 1e-9 * p0.norm());
+  // Measured 0.63% (one-step spikes of the masters' kinetic energy, the
+  // ball being stopped against four heavy nodes at once); the issue's bound
+  // for contact scenes is 2%.
   EXPECT_LT(max_error, 0.02);
 }
 
