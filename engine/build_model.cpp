@@ -267,14 +267,6 @@ ContactPair::PenaltySprings penalty_springs(const Model& m, int body, double sca
   return out;
 }
 
-// A rigid ball's mass, 4/3 pi R^3 rho.
-double ball_mass(const Model& m, const BodyDef& bd) {
-  double rho = 0;
-  for (std::size_t k = 0; k < m.def.materials.size(); ++k)
-    if (m.def.materials[k].name == bd.material) rho = materials::density(m.materials[k]);
-  return 4.0 / 3.0 * std::numbers::pi * std::pow(bd.shape.radius, 3) * rho;
-}
-
 // Mass, centre and inertia of a rigid body's hex8 mesh: the density
 // integrated over each element's trilinear map with 3 x 3 x 3 Gauss points
 // (exact: the integrands x^2 det J are of degree 4 per direction, within
@@ -286,7 +278,7 @@ RigidBody make_rigid_body(const Model& m, int body_index) {
   const BodyDef& bd = m.def.bodies[body_index];
   if (body.ball_radius > 0) {
     // A solid ball: I = 2/5 M R^2 about any axis through the centre.
-    rb.mass = ball_mass(m, bd);
+    rb.mass = m.state.mass[body.first_node];  // 4/3 pi R^3 rho (build_model)
     rb.centre = m.info.X[body.first_node];
     rb.inertia0 = (0.4 * rb.mass * body.ball_radius * body.ball_radius) * Mat3::Identity();
     rb.velocity = rb.velocity_old = bd.initial_velocity;
@@ -465,12 +457,17 @@ Model build_model(const SceneDef& def) {
     m.batches.push_back(std::move(b));
   }
   init_reference(m);
-  // A ball's node carries the ball's mass (gravity, the history's
-  // mass-weighted probes); its inertia is its RigidBody's.
+  // A ball's node carries the ball's mass, 4/3 pi R^3 rho (gravity, the
+  // history's mass-weighted probes, make_rigid_body); its inertia is its
+  // RigidBody's.
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
     const Body& body = m.bodies[bi];
     if (body.ball_radius <= 0) continue;
-    const double mass = ball_mass(m, def.bodies[bi]);
+    double rho = 0;
+    for (std::size_t k = 0; k < def.materials.size(); ++k)
+      if (def.materials[k].name == def.bodies[bi].material)
+        rho = materials::density(m.materials[k]);
+    const double mass = 4.0 / 3.0 * std::numbers::pi * std::pow(body.ball_radius, 3) * rho;
     m.state.mass[body.first_node] = mass;
     m.state.inv_mass[body.first_node] = 1 / mass;
   }
@@ -597,7 +594,17 @@ Model build_model(const SceneDef& def) {
       p.kind = ContactPair::Kind::ball;
       p.a = other;
       p.b = ball;
-      p.ball_facets = body_boundary(m, m.bodies[other]).facets;
+      // The facets the ball's centre meets (detect_contacts.cpp): those
+      // wider than the ball (corner 0 to the farthest corner, reference
+      // mesh); under smaller ones the body's nodes hold it.
+      const Body& body = m.bodies[other];
+      for (const auto& f : body_boundary(m, body).facets) {
+        double reach = 0;
+        for (int k = 1; k < 4 && f[k] >= 0; ++k)
+          reach = std::max(
+              reach, (m.info.X[body.first_node + f[k]] - m.info.X[body.first_node + f[0]]).norm());
+        if (reach > m.bodies[ball].ball_radius) p.ball_facets.push_back(f);
+      }
     } else if (a_def && b_def) {
       p.kind = ContactPair::Kind::bodies;
       p.a = a;

@@ -33,8 +33,9 @@ Vec3 ball_point_velocity(const Model& m, int i, const Vec3& arm) {
 
 // A deformable body (pair.a) against a rigid ball (pair.b). First the
 // body's nodes on the sphere (master: the centre node). Then the ball's
-// contact point against the body's facets larger than the ball (their
-// diameter above R): a ball small against the elements meets a facet
+// contact point against the body's facets larger than the ball
+// (ContactPair::ball_facets, wider than R in the reference mesh): a ball
+// small against the elements meets a facet
 // between its nodes and would otherwise pass through. The closest point of
 // the facet to the centre c, gap = its distance - R, normal the facet's
 // outward one there, the slave the centre node (its point c - R n), the
@@ -92,7 +93,6 @@ void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<Contact
       reach = std::max(reach, (x[k] - x[0]).norm());
       speed = std::max(speed, s.v_star[body.first_node + f[k]].norm());
     }
-    if (reach <= R) continue;  // a facet within the ball's size: its nodes hold it
     if ((s.x[c] - x[0]).norm() - reach - R > st.dt_next * (speed + ball_speed)) continue;
     const ClosestPoint q =
         closest_point(s.x[c], std::span<const Vec3>(x, static_cast<std::size_t>(nf)));

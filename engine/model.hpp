@@ -156,8 +156,9 @@ struct ContactPair {
   // ball: a deformable body's nodes (a) against a rigid ball (b).
   enum class Kind { surface, bodies, ball };
   Kind kind = Kind::surface;
-  // Kind::ball: body a's boundary facets (body-local node ids, -1 padded),
-  // which the ball meets between their nodes (detect_contacts.cpp).
+  // Kind::ball: body a's boundary facets wider than the ball (body-local
+  // node ids, -1 padded), which it meets between their nodes
+  // (detect_contacts.cpp).
   std::vector<std::array<int, 4>> ball_facets;
   int a = 0;
   int b = 0;

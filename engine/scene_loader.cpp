@@ -523,10 +523,8 @@ void SceneReader::read_rigid(BodyDef& b, const Value& v) {
     if (shapes.entries().size() != 1)
       shapes.fail("give one shape: {sphere: {center: [x, y, z], radius: R}}");
     const Map::Entry& sphere = shapes.entries().front();
-    if (Map::any(sphere.value).has("inside"))
-      Map::any(sphere.value)
-          .get("inside")
-          .fail("a rigid ball is solid: inside is for a type: surface cavity");
+    if (const auto inside = Map::any(sphere.value).find("inside"))
+      inside->fail("a rigid ball is solid: inside is for a type: surface cavity");
     read_shape(b.shape, sphere);
   } else {
     b.element = "hex8";

@@ -106,10 +106,13 @@ struct Energies {
 // contact impulses (forces P / dt_n at t^n) included, i.e.
 // v^n = v_old + (dt_prev / (2 dt_n)) (v^{n+1/2} - v_old). At t = 0 there is
 // no half step behind: v^0 is the initial velocity after the impulses of t^0.
+// The weight dt_prev / (2 dt_n) of that interpolation (0 at t = 0).
+inline double half_step_weight(const StepTimes& st) {
+  return st.dt_prev > 0 && st.dt_n > 0 ? 0.5 * st.dt_prev / st.dt_n : 0.0;
+}
 inline Vec3 velocity_at_n(const NodalState& s, const StepTimes& st, int i) {
   if (st.dt_prev == 0) return s.v_old[i] + (s.v[i] - s.v_star[i]);
-  const double w = st.dt_n > 0 ? 0.5 * st.dt_prev / st.dt_n : 0.0;
-  return s.v_old[i] + w * (s.v[i] - s.v_old[i]);
+  return s.v_old[i] + half_step_weight(st) * (s.v[i] - s.v_old[i]);
 }
 
 // The balance of SCENE.md at t^n (Belytschko, Liu & Moran 2000, Sec. 6.2.3):

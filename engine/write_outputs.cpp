@@ -147,12 +147,9 @@ void OutputWriter::history_row(const Simulation& sim) {
         // A ball's node is its centre: its spin is its rigid body's, at t^n
         // (weighted as velocity_at_n weighs the half steps).
         out = Vec3::Zero();
-        for (const RigidBody& rb : m.rigid) {
-          if (rb.body != b) continue;
-          const auto& t = sim.times();
-          const double w = t.dt_prev > 0 && t.dt_n > 0 ? 0.5 * t.dt_prev / t.dt_n : 0.0;
-          out = rb.omega_old + w * (rb.omega - rb.omega_old);
-        }
+        const double w = half_step_weight(sim.times());
+        for (const RigidBody& rb : m.rigid)
+          if (rb.body == b) out = rb.omega_old + w * (rb.omega - rb.omega_old);
       } else if (p.quantity == "angular_velocity") {
         // omega = I^{-1} L about the centre of mass (lumped point masses).
         Eigen::Matrix3d I = Eigen::Matrix3d::Zero();

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "contact_geometry.hpp"
 #include "verification_support.hpp"
@@ -302,27 +303,37 @@ contacts:
 output: {frames: 0}
 )";
 
+// The momentum and the angular momentum about the origin of kBallDrop's
+// slab (body 0) and ball (rigid body 0) after the step's solve: V^{n+1/2},
+// omega^{n+1/2} and the nodes' v^{n+1/2}, at x^n.
+struct Momenta {
+  Vec3 p, l;
+};
+Momenta ball_and_slab_momenta(const Model& m) {
+  const Body& slab = m.bodies[0];
+  const RigidBody& rb = m.rigid[0];
+  Momenta out{rb.mass * rb.velocity,
+              rb.centre.cross(rb.mass * rb.velocity) +
+                  rb.rotation * rb.inertia0 * rb.rotation.transpose() * rb.omega};
+  for (int i = slab.first_node; i < slab.first_node + slab.node_count; ++i) {
+    out.p += m.state.mass[i] * m.state.v[i];
+    out.l += m.state.x[i].cross(m.state.mass[i] * m.state.v[i]);
+  }
+  return out;
+}
+
 TEST(RigidBody, RigidBallOnDeformableConservesMomenta) {
   Vec3 p0, p1, l0, l1;
   double max_error = 0, fn_max = 0, ft_max = 0;
   const RunResult r = test::run_scene("rigid_ball_drop", kBallDrop, {}, [&](const Simulation& s) {
     const Model& m = s.model();
-    const Body& slab = m.bodies[0];
-    const RigidBody& rb = m.rigid[0];
-    // After the step's solve: V^{n+1/2}, omega^{n+1/2} and the nodes' v^{n+1/2}, at x^n.
-    Vec3 p = rb.mass * rb.velocity;
-    Vec3 l = rb.centre.cross(rb.mass * rb.velocity) +
-             rb.rotation * rb.inertia0 * rb.rotation.transpose() * rb.omega;
-    for (int i = slab.first_node; i < slab.first_node + slab.node_count; ++i) {
-      p += m.state.mass[i] * m.state.v[i];
-      l += m.state.x[i].cross(m.state.mass[i] * m.state.v[i]);
-    }
+    const Momenta now = ball_and_slab_momenta(m);
     if (s.times().step == 0) {
-      p0 = p;
-      l0 = l;
+      p0 = now.p;
+      l0 = now.l;
     }
-    p1 = p;
-    l1 = l;
+    p1 = now.p;
+    l1 = now.l;
     max_error = s.energies().max_abs_error;
     fn_max = std::max(fn_max, m.contacts[0].normal_force);
     ft_max = std::max(ft_max, m.contacts[0].tangential_force.norm());
@@ -359,31 +370,22 @@ TEST(RigidBody, RigidBallOnDeformableConservesMomenta) {
 // bilinear face) never below -0.1 um, i.e. the second-order error of the
 // velocity-level gap (dt v)^2 / L ~ 1e-4 um plus the sweep tolerance; and
 // the ball is stopped.
-const char* kSmallBall = R"(
-end_time: 1.2e-4
-materials:
-  al: {model: elastic, density: 2700, young: 70.0e9, poisson: 0.3}
-  steel: {model: rigid, density: 7800}
-bodies:
-  - name: slab
-    type: deformable
-    material: al
-    mesh: {generate: box, size: [0.02, 0.02, 0.004], cells: [2, 2, 1], origin: [0, 0, 0]}
-    element: hex8_full
-  - name: ball
-    type: rigid
-    material: steel
-    shape: {sphere: {center: [0.004, 0.0055, 0.0051], radius: 0.001}}
-    initial_velocity: [0.5, 0, -2.0]
-contacts:
-  - {pair: [ball, slab], friction: 0.2}
-output: {frames: 0}
-)";
+//
+// The scene: kBallDrop with the small ball on the coarse slab.
+const std::vector<std::string> kSmall = {"end_time=1.2e-4",
+                                         "bodies.0.mesh.size=[0.02, 0.02, 0.004]",
+                                         "bodies.0.mesh.cells=[2, 2, 1]",
+                                         "bodies.0.element=hex8_full",
+                                         "bodies.1.shape.sphere.center=[0.004, 0.0055, 0.0051]",
+                                         "bodies.1.shape.sphere.radius=0.001",
+                                         "bodies.1.initial_velocity=[0.5, 0, -2.0]",
+                                         "bodies.1.initial_angular_velocity=[0, 0, 0]",
+                                         "contacts.0.friction=0.2"};
 
 TEST(RigidBody, SmallRigidBallMeetsAFacetBetweenItsNodes) {
   double lowest = 1, max_error = 0, fn_max = 0, vz_end = 0;
   Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();
-  const RunResult r = test::run_scene("small_ball", kSmallBall, {}, [&](const Simulation& s) {
+  const RunResult r = test::run_scene("small_ball", kBallDrop, kSmall, [&](const Simulation& s) {
     const Model& m = s.model();
     const Body& slab = m.bodies[0];
     const RigidBody& rb = m.rigid[0];
@@ -394,9 +396,7 @@ TEST(RigidBody, SmallRigidBallMeetsAFacetBetweenItsNodes) {
                              m.state.x[top + 3]};
     const ClosestPoint q = closest_point(rb.centre, std::span<const Vec3>(corners, 4));
     lowest = std::min(lowest, q.gap - 0.001);
-    Vec3 p = rb.mass * rb.velocity;
-    for (int i = slab.first_node; i < slab.first_node + slab.node_count; ++i)
-      p += m.state.mass[i] * m.state.v[i];
+    const Vec3 p = ball_and_slab_momenta(m).p;
     if (s.times().step == 0) p0 = p;
     p1 = p;
     max_error = s.energies().max_abs_error;
