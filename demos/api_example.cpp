@@ -4,7 +4,8 @@
 // ./build/release/demos/api_example
 #include <cstdio>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
+#include "setup/build_model.hpp"
 
 int main() {
   using namespace impact;

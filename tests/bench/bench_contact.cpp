@@ -13,8 +13,9 @@
 #include <fstream>
 #include <string>
 
-#include "scene_loader.hpp"
-#include "simulation.hpp"
+#include "scene/scene_loader.hpp"
+#include "run/simulation.hpp"
+#include "setup/build_model.hpp"
 
 namespace {
 

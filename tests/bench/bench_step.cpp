@@ -12,7 +12,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
+#include "setup/build_model.hpp"
 
 namespace {
 

@@ -1,30 +1,31 @@
-impact_add_test(test_scene_loader test_scene_loader.cpp impact_scene)
-impact_add_test(test_mesh_generators test_mesh_generators.cpp impact_mesh)
-impact_add_test(test_frame_writer test_frame_writer.cpp impact_io VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-impact_add_test(test_elements test_elements.cpp impact_engine)
-impact_add_test(test_stable_step test_stable_step.cpp impact_engine)
-impact_add_test(test_run test_run.cpp impact_engine)
-impact_add_test(test_cli test_cli.cpp impact_engine)
+# Unit tests, mirroring engine/: tests/engine/<folder>/test_<file>.cpp.
+impact_add_test(test_scene_loader scene/test_scene_loader.cpp impact_scene)
+impact_add_test(test_mesh_generators mesh/test_mesh_generators.cpp impact_mesh)
+impact_add_test(test_frame_writer output/test_frame_writer.cpp impact_frames VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+impact_add_test(test_elements elements/test_elements.cpp impact_engine)
+impact_add_test(test_stable_step elements/test_stable_step.cpp impact_engine)
+impact_add_test(test_run run/test_run.cpp impact_engine)
+impact_add_test(test_cli cli/test_cli.cpp impact_engine)
 target_compile_definitions(test_cli PRIVATE IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-impact_add_test(test_analytic_surface test_analytic_surface.cpp impact_scene)
-impact_add_test(test_boundary_conditions test_boundary_conditions.cpp impact_engine)
-impact_add_test(test_contact_geometry test_contact_geometry.cpp impact_engine)
-impact_add_test(test_mortar test_mortar.cpp impact_engine)
-impact_add_test(test_mesh_readers test_mesh_readers.cpp impact_mesh_readers
+impact_add_test(test_analytic_surface geometry/test_analytic_surface.cpp impact_setup)
+impact_add_test(test_boundary_conditions step/test_boundary_conditions.cpp impact_engine)
+impact_add_test(test_contact_geometry contact/test_contact_geometry.cpp impact_engine)
+impact_add_test(test_mortar contact/test_mortar.cpp impact_engine)
+impact_add_test(test_mesh_readers mesh/test_mesh_readers.cpp impact_mesh
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
 target_compile_definitions(test_mesh_readers PRIVATE
-  IMPACT_MESH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  IMPACT_MESH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mesh/data")
 # Frames read back by VTK's Python reader (python3-vtk9, Debian's /usr/bin/python3).
 add_test(NAME test_frames_python
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_frames_python.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/test_frames_python.py
           $<TARGET_FILE:impact> ${PROJECT_SOURCE_DIR}/demos/bar/bar.yaml)
 # The same bar as tet4 (VTK_TETRA cells) and hex8_full (cell data averaged
 # over its 8 points).
 add_test(NAME test_frames_python_tet4
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_frames_python.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/test_frames_python.py
           $<TARGET_FILE:impact> ${PROJECT_SOURCE_DIR}/demos/bar/bar.yaml tet4 600 VTK_TETRA)
 add_test(NAME test_frames_python_hex8_full
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_frames_python.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/test_frames_python.py
           $<TARGET_FILE:impact> ${PROJECT_SOURCE_DIR}/demos/bar/bar.yaml hex8_full 100 VTK_HEXAHEDRON)
 # The C++ API example of demos/ runs to completion.
 add_test(NAME test_api_example COMMAND api_example)

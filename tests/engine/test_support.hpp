@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "model.hpp"
-#include "scene_def.hpp"
+#include "model/model.hpp"
+#include "scene/scene_def.hpp"
 
 namespace impact::test {
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "verification_support.hpp"
+#include "setup/build_model.hpp"
 
 namespace impact {
 namespace {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "verification_support.hpp"
+#include "setup/build_model.hpp"
 
 namespace impact {
 namespace {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "contact_geometry.hpp"
+#include "contact/contact_geometry.hpp"
 #include "verification_support.hpp"
 
 namespace impact {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "verification_support.hpp"
+#include "setup/build_model.hpp"
 
 #ifndef IMPACT_SOURCE_DIR
 #error "IMPACT_SOURCE_DIR must be defined"

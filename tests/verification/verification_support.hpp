@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "scene_loader.hpp"
-#include "simulation.hpp"
+#include "scene/scene_loader.hpp"
+#include "run/simulation.hpp"
+#include "setup/build_model.hpp"
 
 namespace impact::test {
 

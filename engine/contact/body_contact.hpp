@@ -1,0 +1,85 @@
+// Contact between deformable bodies (and of a body with itself): the
+// broadphase (FCL BVHs, broadphase/) finds candidate (slave node, master
+// facet) pairs on the predicted positions; exact closest-point geometry
+// (contact_geometry.hpp) gives the gap, the normal and the master shape
+// functions at x^n. Two-pass: for a pair [A, B] the nodes of A are slaves on
+// the facets of B and those of B on the facets of A. The first pass takes
+// the finer surface's nodes as slaves; the second skips the facets whose
+// nodes are all in contact from the first (there it would repeat the same
+// constraint, and redundant constraints stall the Gauss-Seidel solve). The
+// first pass's slaves whose facets the master covers take mortar weights
+// (mortar.hpp) in place of the closest point's N_i.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "candidate.hpp"
+#include "contact/contact_geometry.hpp"
+#include "contact/mortar.hpp"
+#include "model/boundary.hpp"
+#include "model/model.hpp"
+#include "model/step_types.hpp"
+
+namespace impact {
+
+namespace broadphase {
+class CandidateSearch;
+}
+
+class BodyContactSearch {
+ public:
+  // Builds the boundary surfaces of every deformable body that a body pair
+  // names; nothing (no tree) when the model has no such pair.
+  explicit BodyContactSearch(const Model& m);
+  ~BodyContactSearch();
+  BodyContactSearch(BodyContactSearch&&) noexcept;
+  BodyContactSearch& operator=(BodyContactSearch&&) noexcept;
+
+  bool empty() const { return pairs_.empty(); }
+  // Appends the active contacts of the bi-potential body pairs to `out`:
+  // candidates on x^n + dt v*, active when the predicted gap closes.
+  void detect(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out);
+  // Replaces `out` by the contacts of the penalty body pairs: candidates on
+  // x^n, active when g^n < 0.
+  void detect_penalty(const Model& m, std::vector<ContactPoint>& out);
+
+ private:
+  struct PairDirection {
+    int pair, slave, master;
+    bool second = false;  // the second pass of a two-pass pair
+    bool penalty = false;
+  };
+  void detect_pairs(const Model& m, double dt, bool penalty, std::vector<ContactPoint>& out);
+  // The first pass's mortar weights (mortar.hpp) in place of the closest
+  // point's N_i, for its active slaves whose support the master covers.
+  void mortar_weights(const Model& m, int pair_direction, const std::vector<broadphase::Candidate>& cands,
+                      const std::vector<std::size_t>& group);
+  // A slave facet's mortar integrals, kept while its candidate master
+  // facets stay the same and no corner (its own or theirs) has moved along
+  // the facet by more than kMortarSlide of its size relative to its first
+  // corner.
+  struct MortarCache {
+    bool valid = false;
+    std::vector<int> masters;  // the candidate master facets, sorted
+    std::vector<Vec3> offsets; // the corners relative to the slave facet's first, when integrated
+    MortarFacet integrals;
+  };
+  std::vector<std::vector<MortarCache>> mortar_cache_;  // per entry of pairs_, per slave facet
+  bool any_penalty_ = false, any_bipotential_ = false;
+  std::unique_ptr<broadphase::CandidateSearch> search_;
+  std::vector<PairDirection> pairs_;
+  std::vector<int> bodies_;                 // bodies with a surface
+  std::vector<std::vector<Vec3>> predicted_;  // per body in bodies_, local node ids
+  std::vector<std::vector<Vec3>> node_normals_;  // per body in bodies_, at x^n
+  std::vector<std::vector<Vec3>> facet_areas_;   // per body in bodies_, per facet: its area vector at x^n
+  // Per body in bodies_: the facets around each surface node (local ids), CSR.
+  std::vector<std::vector<int>> facet_start_, node_facets_;
+  double margin_ = 0;                       // candidate search margin (m)
+  double depth_limit_ = 0;                  // deeper than this behind a facet: not its contact
+  std::vector<char> first_pass_active_;     // local slave nodes of the last first pass in contact
+  std::vector<ContactPoint> best_;          // per candidate group (slave node): its contact
+  std::vector<char> found_;                 // ... and whether it is active
+};
+
+}  // namespace impact

@@ -1,0 +1,164 @@
+#include "elements/hex8.hpp"
+
+#include <cmath>
+
+namespace impact::hex8 {
+namespace {
+
+// Gradient of N_I = (1 + xi_I xi)(1 + eta_I eta)(1 + zeta_I zeta) / 8 at p.
+std::array<double, 3> shape_gradient(int i, const double* p) {
+  const auto& c = kCorner[i];
+  const double a = 1 + c[0] * p[0], b = 1 + c[1] * p[1], d = 1 + c[2] * p[2];
+  return {c[0] * b * d / 8, a * c[1] * d / 8, a * b * c[2] / 8};
+}
+
+double shape(int i, const double* p) {
+  const auto& c = kCorner[i];
+  return (1 + c[0] * p[0]) * (1 + c[1] * p[1]) * (1 + c[2] * p[2]) / 8;
+}
+
+// A_IJK x 12 by Simpson's rule in integers (exact: the integrand has degree
+// <= 2 in each natural coordinate). Shape-function gradients are scaled by 8
+// and the 1/3 Simpson weights by 3, so A_IJK = S / (512 * 27); the non-zero
+// entries are all +-1/12 (checked below), so only the sign of S is kept.
+constexpr int simpson_sign(int i, int j, int k) {
+  const int w[3] = {1, 4, 1};
+  long s = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c) {
+        const int p[3] = {a - 1, b - 1, c - 1};
+        long g[3][3];
+        const int ids[3] = {i, j, k};
+        for (int r = 0; r < 3; ++r) {
+          const auto& q = kCorner[ids[r]];
+          const long fx = 1 + q[0] * p[0], fy = 1 + q[1] * p[1], fz = 1 + q[2] * p[2];
+          g[r][0] = q[0] * fy * fz;
+          g[r][1] = fx * q[1] * fz;
+          g[r][2] = fx * fy * q[2];
+        }
+        const long det = g[0][0] * (g[1][1] * g[2][2] - g[1][2] * g[2][1]) -
+                         g[0][1] * (g[1][0] * g[2][2] - g[1][2] * g[2][0]) +
+                         g[0][2] * (g[1][0] * g[2][1] - g[1][1] * g[2][0]);
+        s += w[a] * w[b] * w[c] * det;
+      }
+  // 12 * A = 12 s / (512 * 27) must be 0 or +-1.
+  if (s != 0 && 12 * s != 512 * 27 && 12 * s != -512 * 27) throw "unexpected hex8 volume coefficient";
+  return s > 0 ? 1 : (s < 0 ? -1 : 0);
+}
+
+// The pairs (J < K) that appear, and per node I its 9 terms (pair, sign):
+// dV/dx_I = (1/12) sum sign * (y_J z_K - y_K z_J), cyclically for y and z.
+struct Table {
+  int pairs = 0;
+  int pj[28] = {}, pk[28] = {};
+  int term_pair[8][9] = {};
+  int term_sign[8][9] = {};
+};
+
+constexpr Table make_table() {
+  Table t;
+  int pair_id[8][8] = {};
+  for (auto& row : pair_id)
+    for (int& v : row) v = -1;
+  for (int i = 0; i < 8; ++i) {
+    int n = 0;
+    for (int j = 0; j < 8; ++j)
+      for (int k = j + 1; k < 8; ++k) {
+        const int sg = simpson_sign(i, j, k);
+        if (sg == 0) continue;
+        if (pair_id[j][k] < 0) {
+          pair_id[j][k] = t.pairs;
+          t.pj[t.pairs] = j;
+          t.pk[t.pairs] = k;
+          ++t.pairs;
+        }
+        if (n >= 9) throw "more than 9 terms per node";
+        t.term_pair[i][n] = pair_id[j][k];
+        t.term_sign[i][n] = sg;
+        ++n;
+      }
+    if (n != 9) throw "fewer than 9 terms per node";
+  }
+  return t;
+}
+
+constexpr Table kTable = make_table();
+
+}  // namespace
+
+double volume_gradient(const double* x, const double* y, const double* z, double* dvdx,
+                       double* dvdy, double* dvdz) {
+  constexpr int np = kTable.pairs;
+  double cx[np], cy[np], cz[np];
+#pragma GCC unroll 32
+  for (int p = 0; p < np; ++p) {
+    const int j = kTable.pj[p], k = kTable.pk[p];
+    cx[p] = y[j] * z[k] - y[k] * z[j];
+    cy[p] = z[j] * x[k] - z[k] * x[j];
+    cz[p] = x[j] * y[k] - x[k] * y[j];
+  }
+  constexpr double kTwelfth = 1.0 / 12.0;
+  double v = 0;
+#pragma GCC unroll 8
+  for (int i = 0; i < 8; ++i) {
+    double sx = 0, sy = 0, sz = 0;
+#pragma GCC unroll 9
+    for (int t = 0; t < 9; ++t) {
+      const int p = kTable.term_pair[i][t];
+      if (kTable.term_sign[i][t] > 0) {
+        sx += cx[p];
+        sy += cy[p];
+        sz += cz[p];
+      } else {
+        sx -= cx[p];
+        sy -= cy[p];
+        sz -= cz[p];
+      }
+    }
+    dvdx[i] = kTwelfth * sx;
+    dvdy[i] = kTwelfth * sy;
+    dvdz[i] = kTwelfth * sz;
+    v += x[i] * dvdx[i] + y[i] * dvdy[i] + z[i] * dvdz[i];
+  }
+  // V is homogeneous of degree 3 in the coordinates: V = (1/3) sum_I x_I . dV/dx_I.
+  return v / 3.0;
+}
+
+void mass_weights(const double* x, const double* y, const double* z, double* w) {
+  const double g = 1.0 / std::sqrt(3.0);
+  for (int i = 0; i < 8; ++i) w[i] = 0;
+  for (int q = 0; q < 8; ++q) {
+    const double p[3] = {kCorner[q][0] * g, kCorner[q][1] * g, kCorner[q][2] * g};
+    double J[3][3] = {};
+    for (int i = 0; i < 8; ++i) {
+      const auto gi = shape_gradient(i, p);
+      for (int c = 0; c < 3; ++c) {
+        J[0][c] += x[i] * gi[c];
+        J[1][c] += y[i] * gi[c];
+        J[2][c] += z[i] * gi[c];
+      }
+    }
+    const double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+                       J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+                       J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+    for (int i = 0; i < 8; ++i) w[i] += shape(i, p) * det;
+  }
+}
+
+double max_face_area(const double* x, const double* y, const double* z) {
+  static constexpr int kFaces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  double best = 0;
+  for (const auto& f : kFaces) {
+    const double d1[3] = {x[f[2]] - x[f[0]], y[f[2]] - y[f[0]], z[f[2]] - z[f[0]]};
+    const double d2[3] = {x[f[3]] - x[f[1]], y[f[3]] - y[f[1]], z[f[3]] - z[f[1]]};
+    const double cx = d1[1] * d2[2] - d1[2] * d2[1], cy = d1[2] * d2[0] - d1[0] * d2[2],
+                 cz = d1[0] * d2[1] - d1[1] * d2[0];
+    const double a2 = cx * cx + cy * cy + cz * cz;  // (2 A)^2
+    if (a2 > best) best = a2;
+  }
+  return 0.5 * std::sqrt(best);
+}
+
+}  // namespace impact::hex8

@@ -1,0 +1,224 @@
+// The model the engine runs: nodal state (structure of arrays, hot apart from
+// cold), element batches of one family and one material, analytic surfaces,
+// constraints, contact pairs and the run settings. All state lives in plain
+// arrays owned by these few structs (checkpointing will write them as is).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry/analytic_surface.hpp"
+#include "material_model.hpp"
+#include "mesh/mesh.hpp"
+#include "scene/scene_def.hpp"
+
+namespace impact {
+
+using Mat3 = Eigen::Matrix3d;
+using Vec6 = materials::Vec6;
+
+// Hot nodal data, touched every step. Three components always (2D keeps z = 0).
+struct NodalState {
+  std::vector<Vec3> x;        // current position x^n
+  std::vector<Vec3> v;        // velocity v^{n-1/2} before the step, v^{n+1/2} after
+  std::vector<Vec3> v_old;    // v^{n-1/2}, kept through the step
+  std::vector<Vec3> v_star;   // predicted velocity before contact
+  std::vector<Vec3> f_int;    // internal force (stress + bulk viscosity) at x^n
+  std::vector<Vec3> f_hg;     // hourglass force at x^n
+  std::vector<Vec3> f_ext;    // external force: gravity, loads, constraint reactions
+  std::vector<Vec3> f_contact;  // contact force (impulse / dt), output and probes
+  // Its normal and tangential parts and the velocity of the surface it came
+  // from, now and at the previous step, for the trapezoidal contact work.
+  std::vector<Vec3> fc_normal, fc_tangent, fc_surface_velocity;
+  std::vector<Vec3> fc_normal_old, fc_tangent_old, fc_surface_velocity_old;
+  std::vector<double> mass;
+  std::vector<double> inv_mass;
+  // Previous step's forces, for the trapezoidal energy integrals.
+  std::vector<Vec3> f_int_old, f_hg_old, f_ext_old;
+
+  int size() const { return static_cast<int>(x.size()); }
+  void resize(int n);
+};
+
+// Cold nodal data.
+struct NodalInfo {
+  std::vector<Vec3> X;       // reference position
+  std::vector<int> body;     // owning body
+  // Per component: 0 free, 1 fixed, 2 prescribed velocity (value in prescribed).
+  std::vector<std::array<std::uint8_t, 3>> constraint;
+  std::vector<Vec3> prescribed;
+};
+
+enum class Formulation { solid, plane_strain, axisymmetric };
+
+// One family, one material, one formulation: dispatch happens once per batch.
+// Kernels (compute_internal_forces.cpp): hex8 and quad4 one-point with
+// hourglass control, tet4 and tri3 constant strain, and hex8 with points = 8
+// (hex8_full: 2x2x2 Gauss points, F-bar mean dilatation).
+struct ElementBatch {
+  ElementType type = ElementType::hex8;
+  Formulation formulation = Formulation::solid;
+  int body = 0;
+  int material = 0;
+  HourglassDef hourglass;
+  int npe = 8;                      // nodes per element
+  int points = 1;                   // integration points per element (8 for hex8_full)
+  std::vector<int> conn;            // global node ids, npe per element
+  std::vector<double> grad0;        // reference uniform gradient, dim*npe per element (b_aI, a major)
+  std::vector<double> volume0;      // reference volume (2D: area x thickness or 2 pi r A)
+  std::vector<double> radius0;      // axisymmetric: reference centroid radius
+  // Stable-step mass factor k_e = V0 / min_I w_I (w_I the element's lumped
+  // mass weight of corner I; 8 for a parallelepiped hex, 4 for a tet). See
+  // stable_length() in compute_internal_forces.cpp.
+  std::vector<double> mass_factor;
+  // hex8_full: per Gauss point the inverse reference Jacobian (dxi/dX, 9,
+  // column major) and the reference volume weight w_q det J0_q, 10 per point.
+  std::vector<double> point_ref;
+  // Per integration point (element e, point q at e * points + q).
+  std::vector<Mat3> F;
+  std::vector<Vec6> stress;         // Cauchy stress, material part (no bulk viscosity)
+  std::vector<double> state;        // material history, state_size per point
+  std::vector<double> wave_speed;
+  // Per element.
+  std::vector<double> hg_force;     // stiffness hourglass generalised forces (12 hex8, 2 quad4)
+  std::vector<double> dt_element;   // stable step of each element
+  bool rigid = false;               // a rigid body's mesh: no forces, no step (shape and mass only)
+  std::size_t corner_offset = 0;    // first slot of this batch in the corner arrays
+
+  int size() const { return static_cast<int>(conn.size()) / npe; }
+  // The scene's name of the element: hex8, hex8_full, quad4, tet4, tri3.
+  const char* element_label() const { return points == 8 ? "hex8_full" : element_name(type); }
+  // Reference volume weight of point q of element e (1-point: the element's volume0).
+  double point_weight(int e, int q) const {
+    return points == 1 ? volume0[e] : point_ref[10 * (static_cast<std::size_t>(e) * points + q) + 9];
+  }
+};
+
+struct Body {
+  std::string name;
+  std::string type;       // deformable | rigid | surface
+  int first_node = 0, node_count = 0;
+  std::vector<int> batches;
+  int def_index = 0;      // index in SceneDef::bodies
+  // Analytic surface (type == surface); a moving one translates at `velocity`
+  // (surface.offset = velocity * t).
+  AnalyticSurface surface;
+  Vec3 velocity = Vec3::Zero();
+  // A rigid ball (type: rigid with shape: {sphere}): one node, its centre,
+  // and this radius (0 for every other body). It meets surfaces at the
+  // centre's distance less R, and other bodies' nodes on the sphere about
+  // the centre's current position.
+  double ball_radius = 0;
+};
+
+// A free rigid body (type: rigid, motion: free): six degrees of freedom.
+// Its nodes (the mesh, for contact and output) follow x_i = c + R r0_i and
+// v_i = V + omega x (x_i - c). Mass, centre and inertia integrate the
+// density over the mesh (setup/rigid_bodies.cpp); central difference on the
+// momenta: V^{n+1/2} = V^{n-1/2} + dt_n F / M, L^{n+1/2} = L^{n-1/2} + dt_n tau,
+// omega = (R I0 R^T)^-1 L, R^{n+1} = exp(dt omega^{n+1/2}) R^n (Rodrigues).
+struct RigidBody {
+  int body = 0;
+  double mass = 0;
+  Mat3 inertia0 = Mat3::Identity();  // about the centre, in the reference orientation
+  Vec3 centre = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();
+  Vec3 velocity = Vec3::Zero();      // V^{n+1/2} after the step's solve
+  Vec3 momentum = Vec3::Zero();      // angular momentum L^{n+1/2} about the centre
+  Vec3 omega = Vec3::Zero();         // omega^{n+1/2}
+  Vec3 velocity_old = Vec3::Zero(), omega_old = Vec3::Zero();  // ^{n-1/2}
+  std::vector<Vec3> r0;              // node offsets from the centre, reference orientation
+  // A ball's contact torque about its centre at t^n and t^{n-1} (its node
+  // is the centre, so the nodal force has no lever arm; account_energy adds
+  // this torque's work). Zero for a mesh body.
+  Vec3 contact_torque = Vec3::Zero(), contact_torque_old = Vec3::Zero();
+  Mat3 inverse_inertia() const { return rotation * inertia0.inverse() * rotation.transpose(); }
+  // 1/2 M |V|^2 + 1/2 omega . (R I0 R^T) omega, for a velocity and spin of it.
+  double kinetic_energy(const Vec3& V, const Vec3& w) const {
+    return 0.5 * mass * V.squaredNorm() + 0.5 * w.dot(rotation * inertia0 * rotation.transpose() * w);
+  }
+  // 1/2 M Va . Vb + 1/2 wa . I wb (the balance's product form, account_energy.cpp).
+  double kinetic_energy_product(const Vec3& Va, const Vec3& Vb, const Vec3& wa,
+                                const Vec3& wb) const {
+    return 0.5 * mass * Va.dot(Vb) + 0.5 * wa.dot(rotation * inertia0 * rotation.transpose() * wb);
+  }
+};
+
+struct ContactPair {
+  // surface: a deformable or rigid body (a) against an analytic surface (b);
+  // bodies: two deformable bodies, or one with itself (a == b);
+  // ball: a deformable body's nodes (a) against a rigid ball (b).
+  enum class Kind { surface, bodies, ball };
+  Kind kind = Kind::surface;
+  // Kind::ball: body a's boundary facets wider than the ball (body-local
+  // node ids, -1 padded), which it meets between their nodes
+  // (detect_contacts.cpp).
+  std::vector<std::array<int, 4>> ball_facets;
+  int a = 0;
+  int b = 0;
+  double mu = 0;          // Coulomb coefficient (mu1 when orthotropic)
+  bool orthotropic = false;
+  double mu2 = 0;
+  Vec3 friction_direction = Vec3::UnitX();  // the mu1 direction
+  // method: penalty. Per node of body a (and of body b for two bodies), by
+  // local id: the spring stiffness per unit of area facing the contact
+  // (N/m^3) and the node's outward tributary area vector (m^2) on the
+  // reference boundary; the node's spring is k = density * max(0, -area . n)
+  // for a contact normal n (setup/penalty_springs.cpp).
+  bool penalty = false;
+  double penalty_scale = 0.1;
+  struct PenaltySprings {
+    std::vector<double> density;
+    std::vector<Vec3> area;
+    double stiffness(int local, const Vec3& n) const {
+      return density[local] * std::max(0.0, -area[local].dot(n));
+    }
+  };
+  PenaltySprings springs_a, springs_b;
+  std::string name;       // "A~B"
+  // Per step, for probes: summed normal and tangential force (N).
+  double normal_force = 0;
+  Vec3 tangential_force = Vec3::Zero();
+  int active = 0;
+};
+
+struct Model {
+  SceneDef def;
+  Dimension dimension = Dimension::three_d;
+  NodalState state;
+  NodalInfo info;
+  std::vector<materials::Material> materials;
+  std::vector<std::string> material_names;
+  std::vector<ElementBatch> batches;
+  std::vector<Body> bodies;
+  std::vector<ContactPair> contacts;
+  std::vector<RigidBody> rigid;      // the free rigid bodies
+  std::vector<int> rigid_of_node;    // per node: its index in `rigid`, or -1
+  Vec3 gravity = Vec3::Zero();
+
+  // The impulses of the last step's coupled contacts, by (pair, slave node),
+  // sorted: the warm start of the next Gauss-Seidel solve.
+  struct ContactMemory {
+    std::uint64_t key;
+    Vec3 impulse;
+  };
+  std::vector<ContactMemory> contact_memory;
+  double last_contact_dt = 0;  // dt_n of the step that memory comes from
+
+  // Node -> corner CSR for the deterministic gather: the corners (global slot
+  // ids) of node i are corner_of_node[node_corner_start[i] .. [i+1]).
+  std::vector<int> node_corner_start;
+  std::vector<std::size_t> corner_of_node;
+  std::vector<Vec3> corner_f_int, corner_f_hg;  // one slot per element corner
+
+  int element_count() const;
+  int body_index(const std::string& name) const;  // -1 if absent
+};
+
+}  // namespace impact

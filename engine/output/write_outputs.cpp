@@ -1,0 +1,314 @@
+#include "output/write_outputs.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace impact {
+namespace {
+
+namespace fs = std::filesystem;
+
+int pair_of_probe(const Model& m, const ProbeDef& p) {
+  for (int k = 0; k < static_cast<int>(m.contacts.size()); ++k) {
+    const ContactPair& c = m.contacts[k];
+    const std::string& a = m.bodies[c.a].name;
+    const std::string& b = m.bodies[c.b].name;
+    if ((a == p.pair_a && b == p.pair_b) || (a == p.pair_b && b == p.pair_a)) return k;
+  }
+  return -1;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// Von Mises and pressure of a Voigt stress.
+// VTK_HEXAHEDRON 12, VTK_QUAD 9, VTK_TETRA 10, VTK_TRIANGLE 5.
+int vtk_cell_type(ElementType t) {
+  switch (t) {
+    case ElementType::hex8: return 12;
+    case ElementType::quad4: return 9;
+    case ElementType::tet4: return 10;
+    case ElementType::tri3: return 5;
+  }
+  return 0;
+}
+
+double von_mises(const Vec6& s) {
+  const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
+  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+
+}  // namespace
+
+std::vector<std::string> history_columns(const Model& m) {
+  std::vector<std::string> cols{"time",    "step",        "dt",           "kinetic",
+                                "internal", "hourglass",  "contact_work", "friction_dissipation",
+                                "external_work", "energy_error"};
+  for (const ProbeDef& p : m.def.output.probes) {
+    const std::string& b = p.body;
+    if (p.quantity == "bbox")
+      for (const char* s : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
+        cols.push_back(b + "." + s);
+    else if (p.quantity == "velocity")
+      for (const char* s : {"vx", "vy", "vz"}) cols.push_back(b + "." + s);
+    else if (p.quantity == "angular_velocity")
+      for (const char* s : {"wx", "wy", "wz"}) cols.push_back(b + "." + s);
+    else if (p.quantity == "position")
+      for (const char* s : {"cx", "cy", "cz"}) cols.push_back(b + "." + s);
+    else if (p.quantity == "energy")
+      for (const char* s : {"kinetic", "internal"}) cols.push_back(b + "." + s);
+    else if (p.quantity == "normal_force")
+      cols.push_back(p.pair_a + "~" + p.pair_b + ".fn");
+    else if (p.quantity == "tangential_force")
+      cols.push_back(p.pair_a + "~" + p.pair_b + ".ft");
+  }
+  return cols;
+}
+
+OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
+    : dir_(dir), quiet_(quiet) {
+  fs::create_directories(fs::path(dir) / "frames");
+  history_.open(fs::path(dir) / "history.csv");
+  if (!history_) throw std::runtime_error(dir + "/history.csv: cannot open for writing");
+  const auto cols = history_columns(m);
+  for (std::size_t k = 0; k < cols.size(); ++k) history_ << (k ? "," : "") << cols[k];
+  history_ << "\n";
+  for (const Body& b : m.bodies) pvd_.emplace_back((fs::path(dir) / (b.name + ".pvd")).string());
+  end_time_ = m.def.end_time;
+  interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
+  frames_total_ = m.def.output.frames;
+  start_ = last_progress_ = std::chrono::steady_clock::now();
+}
+
+void OutputWriter::write(const StepView& sim, bool final) {
+  const double t = sim.times().t;
+  // A row is due at every multiple of the interval (the first step at or
+  // past it), a frame at k T / (N - 1); both at t = 0 (N = 1: only the end).
+  const double slack = 1e-9 * end_time_;
+  if (final || t + slack >= rows_ * interval_) {
+    history_row(sim);
+    while (rows_ * interval_ <= t + slack) ++rows_;
+  }
+  if (frames_total_ > 0) {
+    const double next = frames_total_ == 1 ? end_time_
+                                           : end_time_ * frames_written_ / (frames_total_ - 1);
+    if (frames_written_ < frames_total_ && (final || t + slack >= next)) frame(sim);
+  }
+  if (!quiet_) progress(sim);
+}
+
+void OutputWriter::history_row(const StepView& sim) {
+  const Model& m = sim.model();
+  const StepTimes& st = sim.times();
+  const Energies& e = sim.energies();
+  std::ostringstream row;
+  row << num(st.t) << "," << st.step << "," << num(st.dt_next) << "," << num(e.kinetic) << ","
+      << num(e.internal) << "," << num(e.hourglass) << "," << num(e.contact_work) << ","
+      << num(e.friction) << "," << num(e.external) << "," << num(e.error);
+  for (const ProbeDef& p : m.def.output.probes) {
+    if (p.quantity == "normal_force" || p.quantity == "tangential_force") {
+      const int k = pair_of_probe(m, p);
+      const ContactPair& c = m.contacts[k];
+      row << "," << num(p.quantity == "normal_force" ? c.normal_force : c.tangential_force.norm());
+      continue;
+    }
+    const int b = m.body_index(p.body);
+    const Body& body = m.bodies[b];
+    const int i0 = body.first_node, i1 = body.first_node + body.node_count;
+    if (p.quantity == "bbox") {
+      Vec3 lo = m.state.x[i0], hi = lo;
+      for (int i = i0; i < i1; ++i) {
+        lo = lo.cwiseMin(m.state.x[i]);
+        hi = hi.cwiseMax(m.state.x[i]);
+      }
+      lo.array() -= body.ball_radius;  // a rigid ball: its centre +- R
+      hi.array() += body.ball_radius;
+      for (int k = 0; k < 3; ++k) row << "," << num(lo[k]) << "," << num(hi[k]);
+    } else if (p.quantity == "energy") {
+      row << "," << num(e.body_kinetic[b]) << "," << num(e.body_internal[b]);
+    } else {
+      double mt = 0;
+      Vec3 mx = Vec3::Zero(), mv = Vec3::Zero();
+      for (int i = i0; i < i1; ++i) {
+        mt += m.state.mass[i];
+        mx += m.state.mass[i] * m.state.x[i];
+        mv += m.state.mass[i] * sim.velocity_at_n(i);
+      }
+      const Vec3 com = mx / mt, vel = mv / mt;
+      Vec3 out = p.quantity == "velocity" ? vel : com;
+      if (p.quantity == "angular_velocity" && body.ball_radius > 0) {
+        // A ball's node is its centre: its spin is its rigid body's, at t^n
+        // (weighted as velocity_at_n weighs the half steps).
+        out = Vec3::Zero();
+        const double w = half_step_weight(sim.times());
+        for (const RigidBody& rb : m.rigid)
+          if (rb.body == b) out = rb.omega_old + w * (rb.omega - rb.omega_old);
+      } else if (p.quantity == "angular_velocity") {
+        // omega = I^{-1} L about the centre of mass (lumped point masses).
+        Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+        Vec3 L = Vec3::Zero();
+        for (int i = i0; i < i1; ++i) {
+          const Vec3 r = m.state.x[i] - com;
+          const double mi = m.state.mass[i];
+          I += mi * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+          L += mi * r.cross(sim.velocity_at_n(i) - vel);
+        }
+        out = I.completeOrthogonalDecomposition().solve(L);
+      }
+      for (int k = 0; k < 3; ++k) row << "," << num(out[k]);
+    }
+  }
+  history_ << row.str() << "\n";
+  history_.flush();
+}
+
+void OutputWriter::frame(const StepView& sim) {
+  const Model& m = sim.model();
+  const auto& fields = m.def.output.fields;
+  auto wants = [&](const char* f) {
+    for (const auto& s : fields)
+      if (s == f) return true;
+    return false;
+  };
+  char idx[16];
+  std::snprintf(idx, sizeof idx, "%06d", frames_written_);
+  for (int bi = 0; bi < static_cast<int>(m.bodies.size()); ++bi) {
+    const Body& body = m.bodies[bi];
+    if (body.node_count == 0) continue;
+    FrameData fd;
+    const int i0 = body.first_node, n = body.node_count;
+    fd.points.resize(3 * static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) fd.points[3 * i + k] = m.state.x[i0 + i][k];
+    auto point_vec = [&](const char* name, auto&& f) {
+      FrameArray a{name, 3, std::vector<double>(3 * static_cast<std::size_t>(n))};
+      for (int i = 0; i < n; ++i) {
+        const Vec3 v = f(i0 + i);
+        for (int k = 0; k < 3; ++k) a.values[3 * i + k] = v[k];
+      }
+      fd.point_data.push_back(std::move(a));
+    };
+    if (wants("displacement"))
+      point_vec("displacement", [&](int i) { return Vec3(m.state.x[i] - m.info.X[i]); });
+    if (wants("velocity")) point_vec("velocity", [&](int i) { return sim.velocity_at_n(i); });
+    if (wants("contact_force"))
+      point_vec("contact_force", [&](int i) { return m.state.f_contact[i]; });
+    FrameArray stress{"stress", 6, {}}, vm{"von_mises", 1, {}}, pr{"pressure", 1, {}};
+    FrameArray eps{"plastic_strain", 1, {}}, temp{"temperature", 1, {}};
+    for (int bidx : body.batches) {
+      const ElementBatch& b = m.batches[bidx];
+      fd.vtk_cell_type = vtk_cell_type(b.type);
+      fd.nodes_per_cell = b.npe;
+      for (int c : b.conn) fd.connectivity.push_back(c - i0);
+      const auto& mat = m.materials[b.material];
+      // One value per cell: a multi-point element (hex8_full) writes the
+      // volume average over its points (reference weights w0_q; with F-bar
+      // every point's current volume is J_e w0_q, the same proportions).
+      for (int e = 0; e < b.size(); ++e) {
+        Vec6 s = Vec6::Zero();
+        double ep = 0, th = 0, wsum = 0;
+        for (int q = 0; q < b.points; ++q) {
+          const int p = e * b.points + q;
+          const double w = b.points == 1 ? 1.0 : b.point_weight(e, q);
+          s += w * b.stress[p];
+          ep += w * materials::equivalent_plastic_strain(mat, b.state, p);
+          th += w * materials::temperature(mat, b.state, p);
+          wsum += w;
+        }
+        if (b.points > 1) {
+          s /= wsum;
+          ep /= wsum;
+          th /= wsum;
+        }
+        for (int k = 0; k < 6; ++k) stress.values.push_back(s[k]);
+        vm.values.push_back(von_mises(s));
+        pr.values.push_back(-(s[0] + s[1] + s[2]) / 3.0);
+        eps.values.push_back(ep);
+        temp.values.push_back(th);
+      }
+    }
+    if (body.ball_radius > 0) {
+      // A rigid ball is its centre: one VTK vertex, no stress, with its
+      // radius (ParaView: a Glyph filter, sphere, scaled by `radius`).
+      fd.vtk_cell_type = 1;
+      fd.nodes_per_cell = 1;
+      fd.connectivity = {0};
+      for (int k = 0; k < 6; ++k) stress.values.push_back(0.0);
+      for (FrameArray* a : {&vm, &pr, &eps, &temp}) a->values.push_back(0.0);
+      fd.cell_data.push_back({"radius", 1, {body.ball_radius}});
+    }
+    if (wants("stress")) fd.cell_data.push_back(std::move(stress));
+    if (wants("von_mises")) fd.cell_data.push_back(std::move(vm));
+    if (wants("pressure")) fd.cell_data.push_back(std::move(pr));
+    if (wants("plastic_strain")) fd.cell_data.push_back(std::move(eps));
+    if (wants("temperature")) fd.cell_data.push_back(std::move(temp));
+    fd.field_strings.emplace_back("body", body.name);
+    const std::string file = std::string("frames/") + body.name + "_" + idx + ".vtu";
+    write_vtu((fs::path(dir_) / file).string(), fd);
+    pvd_[bi].add(sim.times().t, file);
+    pvd_[bi].write();
+  }
+  ++frames_written_;
+}
+
+void OutputWriter::progress(const StepView& sim) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_progress_ < std::chrono::seconds(1)) return;
+  last_progress_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  const double t = sim.times().t;
+  const double frac = end_time_ > 0 ? t / end_time_ : 1;
+  const double sps = wall > 0 ? sim.times().step / wall : 0;
+  const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
+  std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  step %ld  %.3g steps/s  ETA %.0f s   ", 100 * frac,
+               t, sim.times().step, sps, eta);
+  progress_shown_ = true;
+}
+
+void OutputWriter::finish_progress() {
+  if (progress_shown_) std::fprintf(stderr, "\n");
+  progress_shown_ = false;
+}
+
+void OutputWriter::summary(const Model& m, const RunResult& r) {
+  const long elements = m.element_count();
+  const double us = elements > 0 && r.steps > 0 ? r.wall_seconds * 1e6 / (double(elements) * r.steps) : 0;
+  std::ostringstream j;
+  j << "{\n";
+  j << "  \"title\": \"" << json_escape(m.def.title) << "\",\n";
+  j << "  \"status\": \"" << r.status << "\",\n";
+  if (!r.diagnostic.empty()) j << "  \"diagnostic\": \"" << json_escape(r.diagnostic) << "\",\n";
+  j << "  \"steps\": " << r.steps << ",\n";
+  j << "  \"final_time\": " << json_number(r.final_time) << ",\n";
+  j << "  \"wall_seconds\": " << json_number(r.wall_seconds) << ",\n";
+  j << "  \"elements\": " << elements << ",\n";
+  j << "  \"nodes\": " << m.state.size() << ",\n";
+  j << "  \"threads\": " << r.threads << ",\n";
+  j << "  \"us_per_element_cycle\": " << json_number(us) << ",\n";
+  j << "  \"energy_error\": " << json_number(r.energies.error) << ",\n";
+  j << "  \"max_abs_energy_error\": " << json_number(r.energies.max_abs_error) << ",\n";
+  j << "  \"dt_min\": " << json_number(r.dt_min) << ",\n";
+  j << "  \"dt_max\": " << json_number(r.dt_max) << ",\n";
+  j << "  \"contact_max_sweeps\": " << r.contact_max_sweeps << ",\n";
+  j << "  \"contact_unconverged_steps\": " << r.contact_unconverged_steps << ",\n";
+  j << "  \"energies\": {\"kinetic\": " << json_number(r.energies.kinetic)
+    << ", \"internal\": " << json_number(r.energies.internal)
+    << ", \"hourglass\": " << json_number(r.energies.hourglass)
+    << ", \"contact_work\": " << json_number(r.energies.contact_work)
+    << ", \"friction_dissipation\": " << json_number(r.energies.friction)
+    << ", \"external_work\": " << json_number(r.energies.external) << "},\n";
+  j << "  \"profile\": {";
+  for (int k = 0; k < StepProfile::kStages; ++k)
+    j << (k ? ", " : "") << "\"" << StepProfile::kNames[k] << "\": " << json_number(r.profile.seconds[k]);
+  j << "}\n}\n";
+  atomic_write_text((fs::path(dir_) / "summary.json").string(), j.str());
+}
+
+}  // namespace impact

@@ -1,0 +1,259 @@
+#include "run/simulation.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "output/write_outputs.hpp"
+
+namespace impact {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string where_element(const Model& m, int batch, int element) {
+  if (batch < 0) return "no element";
+  return "element " + std::to_string(element) + " of body '" +
+         m.bodies[m.batches[batch].body].name + "'";
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(Model model, RunOptions options)
+    : model_(std::move(model)), options_(std::move(options)), body_search_(model_) {
+  check_ = compute_internal_forces(model_, 0.0);
+  forces_ready_ = true;
+  // The stiffest spring over its node's mass; against another body's facet
+  // also over the lightest master node (k (1/m_s + 1/m_m), REFERENCES.md
+  // "Stable step"), bounded by taking the whole area vector. The bound takes
+  // sum_i N_i^2 <= 1, true of the closest point's N_i; of mortar weights
+  // (mortar.hpp, which may be negative) measured <= 1.000001 on the patch
+  // test and 0.9993 on bench_contact's block on block.
+  for (const ContactPair& p : model_.contacts) {
+    if (!p.penalty) continue;
+    const bool bodies = p.kind == ContactPair::Kind::bodies;
+    auto lightest = [&](int body) {
+      double w = 0;
+      const Body& b = model_.bodies[body];
+      for (int j = 0; j < b.node_count; ++j) w = std::max(w, model_.state.inv_mass[b.first_node + j]);
+      return w;
+    };
+    for (int side = 0; side < (bodies ? 2 : 1); ++side) {
+      const Body& b = model_.bodies[side == 0 ? p.a : p.b];
+      const auto& springs = side == 0 ? p.springs_a : p.springs_b;
+      const double other = bodies ? lightest(side == 0 ? p.b : p.a) : 0.0;
+      for (int j = 0; j < b.node_count; ++j)
+        penalty_k_over_m_ =
+            std::max(penalty_k_over_m_, springs.density[j] * springs.area[j].norm() *
+                                            (model_.state.inv_mass[b.first_node + j] + other));
+    }
+  }
+  const auto& ts = model_.def.time_step;
+  if (check_.inverted_batch >= 0)
+    throw SceneError(model_.def.file + ": " + where_element(model_, check_.inverted_batch,
+                                                            check_.inverted_element) +
+                     " is inverted in the initial mesh");
+  // Only rigid bodies and surfaces: no element limits the step, the scene gives it.
+  if (std::isinf(check_.dt_min) && check_.dt_min > 0 && !ts.fixed)
+    throw SceneError(ts.fixed_where.line > 0 ? ts.fixed_where : SourceRef{model_.def.file, 0, "time_step"},
+                     "no deformable body limits the step: give time_step.fixed");
+  if (!(check_.dt_min > 0))
+    throw SceneError(model_.def.file + ": no element gives a stable step");
+  if (ts.fixed && *ts.fixed > stable_step() && !ts.allow_unstable) {
+    throw SceneError(ts.fixed_where, "fixed step " + fmt(*ts.fixed) + " s exceeds the stable step " +
+                            fmt(stable_step()) + " s (" +
+                            where_element(model_, check_.dt_batch, check_.dt_element) +
+                            "); set time_step.allow_unstable: true to run it anyway");
+  }
+  dt_initial_ = choose_step();
+  double e0 = 0;
+  for (int i = 0; i < model_.state.size(); ++i)
+    if (model_.rigid_of_node[i] < 0) e0 += 0.5 * model_.state.mass[i] * model_.state.v[i].squaredNorm();
+  for (const RigidBody& rb : model_.rigid)  // its own mass and inertia (account_energy.cpp)
+    e0 += rb.kinetic_energy(rb.velocity, rb.omega);
+  energies_.initial = e0;
+  energies_.scale = e0;
+  result_.dt_min = std::numeric_limits<double>::infinity();
+  result_.dt_max = 0;
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::stable_step() const {
+  // Penalty springs stiffen their nodes: omega_i^2 = (2 / dt_e)^2 + k_i / m_i
+  // (the element's highest frequency plus the spring's on the node,
+  // REFERENCES.md "Stable step": dt <= 2 / sqrt(k / m) for a spring on a
+  // mass against a rigid surface), so the step is 2 / max_i omega_i.
+  const double we = 2.0 / check_.dt_min;
+  return penalty_k_over_m_ > 0 ? 2.0 / std::sqrt(we * we + penalty_k_over_m_) : check_.dt_min;
+}
+
+double Simulation::choose_step() const {
+  const auto& ts = model_.def.time_step;
+  double dt = ts.fixed ? *ts.fixed : ts.cfl * stable_step();
+  const double remaining = model_.def.end_time - times_.t;
+  if (remaining <= 0) return dt;
+  // End exactly on end_time without a sliver of a last step.
+  if (remaining <= dt * (1 + 1e-9))
+    dt = remaining;
+  else if (remaining < 2 * dt)
+    dt = 0.5 * remaining;
+  return dt;
+}
+
+Vec3 Simulation::velocity_at_n(int i) const { return impact::velocity_at_n(model_.state, times_, i); }
+
+bool Simulation::check_stability(std::string& why) {
+  const StepTimes& st = times_;
+  const std::string at = "t = " + fmt(st.t) + " s, step " + std::to_string(st.step) + ": ";
+  if (check_.inverted_batch >= 0) {
+    why = at + where_element(model_, check_.inverted_batch, check_.inverted_element) +
+          " inverted (volume " + fmt(check_.inverted_volume) + ")";
+    return false;
+  }
+  const auto& s = model_.state;
+  const int bad = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<int>(0, s.size(), 4096), std::numeric_limits<int>::max(),
+      [&](const tbb::blocked_range<int>& r, int acc) {
+        for (int i = r.begin(); i < r.end() && i < acc; ++i)
+          if (!s.x[i].allFinite() || !s.v[i].allFinite()) return i;
+        return acc;
+      },
+      [](int a, int b) { return std::min(a, b); });
+  if (bad != std::numeric_limits<int>::max()) {
+    const int b = model_.info.body[bad];
+    why = at + "node " + std::to_string(bad - model_.bodies[b].first_node) + " of body '" +
+          model_.bodies[b].name + "' has a non-finite " + (s.x[bad].allFinite() ? "velocity" : "position");
+    return false;
+  }
+  // Infinite: no deformable element (rigid bodies only, the fixed step).
+  if (std::isnan(check_.dt_min)) {
+    why = at + "the stable step is not finite (wave speed " + "non-finite)";
+    return false;
+  }
+  const auto& ts = model_.def.time_step;
+  if (ts.fixed && !ts.allow_unstable && *ts.fixed > stable_step()) {
+    why = at + "the fixed step " + fmt(*ts.fixed) + " s exceeds the stable step " +
+          fmt(stable_step()) + " s of " + where_element(model_, check_.dt_batch, check_.dt_element);
+    return false;
+  }
+  if (st.dt_next < 1e-4 * dt_initial_ && model_.def.end_time - st.t > st.dt_next * (1 + 1e-9)) {
+    why = at + "the stable step fell from " + fmt(dt_initial_) + " s to " + fmt(st.dt_next) +
+          " s (" + where_element(model_, check_.dt_batch, check_.dt_element) + ")";
+    return false;
+  }
+  // SCENE.md / REFERENCES.md: a run whose balance is off by more than 10% of
+  // the largest energy is stopped. Not in the first kEnergyGraceSteps steps
+  // (model/step_types.hpp); a real instability grows geometrically and is still caught
+  // a few steps on.
+  if (!std::isfinite(energies_.error) ||
+      (st.step >= kEnergyGraceSteps && std::abs(energies_.error) > 0.1)) {
+    const Energies& e = energies_;
+    why = at + "energy_error reached " + fmt(e.error) + " (kinetic " + fmt(e.kinetic) +
+          ", internal " + fmt(e.internal) + ", hourglass " + fmt(e.hourglass) + ", E0 " +
+          fmt(e.initial) + " J); the stable step is " + fmt(stable_step()) + " s (" +
+          where_element(model_, check_.dt_batch, check_.dt_element) +
+          (stable_step() < check_.dt_min ? ", lowered by penalty springs)" : ")");
+    return false;
+  }
+  return true;
+}
+
+bool Simulation::step() {
+  if (finished_) return false;
+  StepTimes& st = times_;
+  auto& prof = result_.profile.seconds;
+  auto t0 = Clock::now();
+  auto lap = [&](int k) {
+    const auto t1 = Clock::now();
+    prof[k] += std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+  };
+
+  if (!forces_ready_) check_ = compute_internal_forces(model_, st.dt_prev);
+  forces_ready_ = false;
+  lap(0);
+  apply_loads(model_);
+  lap(1);
+  st.dt_next = choose_step();
+  st.dt_n = st.step == 0 ? 0.5 * st.dt_next : 0.5 * (st.dt_prev + st.dt_next);
+  body_search_.detect_penalty(model_, penalty_contacts_);
+  apply_penalty_contacts(model_, st, penalty_contacts_);
+  lap(3);
+  predict_velocities(model_, st);
+  lap(2);
+  detect_contacts(model_, st, contacts_);
+  body_search_.detect(model_, st, contacts_);
+  lap(3);
+  contact_stats_ = solve_contacts(model_, st, contacts_);
+  if (!contact_stats_.converged) ++result_.contact_unconverged_steps;
+  result_.contact_max_sweeps = std::max(result_.contact_max_sweeps, contact_stats_.sweeps);
+  lap(4);
+  account_energy(model_, st, energies_);
+  lap(5);
+
+  std::string why;
+  if (!check_stability(why)) {
+    result_.status = "unstable";
+    result_.diagnostic = why;
+    result_.exit_code = 3;
+    finished_ = true;
+    return false;
+  }
+  result_.dt_min = std::min(result_.dt_min, st.dt_next);
+  result_.dt_max = std::max(result_.dt_max, st.dt_next);
+  const bool final = st.t >= model_.def.end_time * (1 - 1e-12);
+  // Outputs are written here, before the positions advance, so that every
+  // output of a step is at the one time level t^n (positions, v^n, energies).
+  if (writer_) writer_->write(StepView{model_, times_, energies_}, final);
+  if (on_step) on_step(*this);
+  lap(6);
+  if (final) {
+    finished_ = true;
+    result_.steps = st.step;
+    result_.final_time = st.t;
+    return false;
+  }
+  advance_positions(model_, st);
+  for (Body& b : model_.bodies)
+    if (b.type == "surface") b.surface.offset += st.dt_next * b.velocity;
+  const double remaining = model_.def.end_time - st.t;
+  st.t = remaining <= st.dt_next * (1 + 1e-9) ? model_.def.end_time : st.t + st.dt_next;
+  st.dt_prev = st.dt_next;
+  ++st.step;
+  result_.steps = st.step;
+  result_.final_time = st.t;
+  lap(7);
+  return true;
+}
+
+RunResult Simulation::run() {
+  const auto start = Clock::now();
+  if (options_.write) {
+    writer_ = std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
+  }
+  while (step()) {
+  }
+  result_.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result_.energies = energies_;
+  result_.threads = options_.threads;
+  if (!std::isfinite(result_.dt_min)) result_.dt_min = 0;
+  if (writer_) {
+    writer_->finish_progress();
+    writer_->summary(model_, result_);
+  }
+  return result_;
+}
+
+}  // namespace impact

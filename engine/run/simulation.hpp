@@ -1,0 +1,81 @@
+// A run: a function from a model (a scene plus overrides) to its outputs,
+// with no global state. Simulation::step() reads as the stage list of
+// DESIGN.md and times each stage into a StepProfile.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/body_contact.hpp"
+#include "model/model.hpp"
+#include "model/step_types.hpp"
+#include "step/stages.hpp"
+
+namespace impact {
+
+struct RunOptions {
+  std::string out_dir;  // empty: the scene's output.dir
+  bool quiet = false;
+  bool write = true;    // false: compute only (tests, calibration)
+  int threads = 0;      // informational; the caller sets TBB's limit
+};
+
+class OutputWriter;
+
+class Simulation {
+ public:
+  // Evaluates the forces at t = 0 and checks the time step settings; throws
+  // SceneError (nothing written yet) when a fixed step is refused.
+  explicit Simulation(Model model, RunOptions options = {});
+  ~Simulation();
+
+  // Runs to end_time, writing outputs; never throws for an unstable run.
+  RunResult run();
+
+  // One step; false when the run is finished or has to stop.
+  bool step();
+
+  const Model& model() const { return model_; }
+  // Where run() writes (the --out directory, else the scene's output.dir).
+  std::string output_dir() const {
+    return options_.out_dir.empty() ? model_.def.output.dir : options_.out_dir;
+  }
+  Model& model() { return model_; }
+  const Energies& energies() const { return energies_; }
+  const RunResult& result() const { return result_; }
+  const StepTimes& times() const { return times_; }
+  // The stable step: the elements' (at the last force evaluation), lowered by
+  // the stiffness of penalty contact springs.
+  double stable_step() const;
+  const ContactStats& contact_stats() const { return contact_stats_; }
+  const ElementCheck& element_check() const { return check_; }
+  // Called after each completed step (tests read the state at t^n here).
+  std::function<void(const Simulation&)> on_step;
+  // v^n of node i (the velocity at the time of the last completed step).
+  Vec3 velocity_at_n(int i) const;
+
+ private:
+  double choose_step() const;
+  bool check_stability(std::string& why);
+
+  Model model_;
+  RunOptions options_;
+  StepTimes times_;
+  ElementCheck check_;
+  Energies energies_;
+  RunResult result_;
+  std::vector<ContactPoint> contacts_;
+  std::vector<ContactPoint> penalty_contacts_;  // penalty body pairs, g^n < 0
+  BodyContactSearch body_search_;
+  ContactStats contact_stats_;
+  double dt_initial_ = 0;
+  double penalty_k_over_m_ = 0;  // largest k_i / m_i of the penalty pairs' nodes
+  bool forces_ready_ = false;
+  bool finished_ = false;
+  std::unique_ptr<OutputWriter> writer_;
+};
+
+}  // namespace impact

@@ -1,0 +1,298 @@
+// SceneDef -> Model: meshes generated and placed, element batches with their
+// reference geometry and lumped masses, constraints, contact pairs. Errors
+// that need the meshes to be found (a box with no nodes, a pair that this
+// engine cannot solve yet) are SceneErrors that name the scene's line.
+#include "setup/build_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "elements/reference_geometry.hpp"
+#include "mesh/mesh_generators.hpp"
+#include "mesh/mesh_readers.hpp"
+#include "model/boundary.hpp"
+#include "setup/setup_parts.hpp"
+
+namespace impact {
+
+AnalyticSurface make_surface(const ShapeDef& shape) {
+  if (shape.kind == "sphere")
+    return AnalyticSurface::sphere(shape.center, shape.radius, shape.inside);
+  if (shape.kind == "cylinder")
+    return AnalyticSurface::cylinder(shape.point, shape.axis, shape.radius, shape.inside);
+  if (shape.kind == "parabolic_cylinder")
+    return AnalyticSurface::parabolic_cylinder(shape.point, shape.axis, shape.normal,
+                                               shape.curvature);
+  if (shape.kind != "plane") throw SceneError(shape.where, "unknown shape '" + shape.kind + "'");
+  return AnalyticSurface::plane(shape.point, shape.normal);
+}
+
+Model build_model(const SceneDef& def) {
+  Model m;
+  m.def = def;
+  m.dimension = def.dimension;
+  m.gravity = def.gravity;
+  for (const auto& md : def.materials) {
+    m.materials.push_back(make_material(md));
+    m.material_names.push_back(md.name);
+  }
+  const Formulation form = def.dimension == Dimension::three_d      ? Formulation::solid
+                           : def.dimension == Dimension::plane_strain ? Formulation::plane_strain
+                                                                      : Formulation::axisymmetric;
+
+  // Meshes first: node numbering is body after body.
+  std::vector<Mesh> meshes(def.bodies.size());
+  std::vector<std::map<std::string, std::vector<int>>> groups(def.bodies.size());
+  int nodes = 0;
+  for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
+    const BodyDef& bd = def.bodies[bi];
+    Body body;
+    body.name = bd.name;
+    body.type = bd.type;
+    body.def_index = static_cast<int>(bi);
+    if (bd.type == "rigid" && !bd.shape.kind.empty()) {
+      // A rigid ball: its centre is its one node (mass and inertia:
+      // make_rigid_body), the sphere its contact surface.
+      body.first_node = nodes;
+      body.node_count = 1;
+      nodes += 1;
+      body.ball_radius = bd.shape.radius;
+      meshes[bi].nodes = {bd.shape.center + bd.translate};
+    } else if (bd.type == "deformable" || bd.type == "rigid") {
+      if (!bd.mesh.file.empty()) {
+        const MeshFile file = read_mesh_file(bd.mesh.file, bd.mesh.where);
+        meshes[bi] = select_mesh(file, element_type(bd), bd.mesh.blocks, bd.mesh.where);
+      } else {
+        meshes[bi] = generate_mesh(bd.mesh, element_type(bd));
+      }
+      for (auto& p : meshes[bi].nodes) p += bd.translate;
+      groups[bi] = meshes[bi].node_groups;
+      body.first_node = nodes;
+      body.node_count = meshes[bi].node_count();
+      nodes += body.node_count;
+    } else if (bd.type == "surface") {
+      body.surface = make_surface(bd.shape);
+      if (bd.motion.kind == MotionDef::Kind::velocity) body.velocity = bd.motion.velocity;
+    } else {
+      throw SceneError(bd.where, "body type '" + bd.type + "' is not implemented");
+    }
+    m.bodies.push_back(body);
+  }
+
+  m.state.resize(nodes);
+  m.info.X.assign(nodes, Vec3::Zero());
+  m.info.body.assign(nodes, 0);
+  m.info.constraint.assign(nodes, {0, 0, 0});
+  m.info.prescribed.assign(nodes, Vec3::Zero());
+  for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
+    Body& body = m.bodies[bi];
+    if (body.type != "deformable" && body.type != "rigid") continue;
+    const BodyDef& bd = def.bodies[bi];
+    const Mesh& mesh = meshes[bi];
+    for (int i = 0; i < body.node_count; ++i) {
+      m.info.X[body.first_node + i] = mesh.nodes[i];
+      m.info.body[body.first_node + i] = static_cast<int>(bi);
+    }
+    if (body.ball_radius > 0) continue;  // no elements
+    int mat = -1;
+    for (std::size_t k = 0; k < def.materials.size(); ++k)
+      if (def.materials[k].name == bd.material) mat = static_cast<int>(k);
+    if (mat < 0) throw SceneError(bd.where, "unknown material '" + bd.material + "'");
+    ElementBatch b;
+    b.type = mesh.type;
+    b.formulation = form;
+    b.body = static_cast<int>(bi);
+    b.material = mat;
+    b.hourglass = bd.hourglass;
+    b.rigid = body.type == "rigid";
+    b.npe = nodes_per_element(mesh.type);
+    if (bd.element == "hex8_full") b.points = 8;
+    // Constant-strain and fully integrated elements have no hourglass modes
+    // (the loader refuses an hourglass model for them).
+    if (bd.element != "hex8" && bd.element != "quad4") b.hourglass.model = HourglassDef::Model::none;
+    b.conn = mesh.connectivity;
+    for (int& c : b.conn) c += body.first_node;
+    body.batches.push_back(static_cast<int>(m.batches.size()));
+    m.batches.push_back(std::move(b));
+  }
+  init_reference(m);
+  // A ball's node carries the ball's mass, 4/3 pi R^3 rho (gravity, the
+  // history's mass-weighted probes, make_rigid_body); its inertia is its
+  // RigidBody's.
+  for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
+    const Body& body = m.bodies[bi];
+    if (body.ball_radius <= 0) continue;
+    double rho = 0;
+    for (std::size_t k = 0; k < def.materials.size(); ++k)
+      if (def.materials[k].name == def.bodies[bi].material)
+        rho = materials::density(m.materials[k]);
+    const double mass = 4.0 / 3.0 * std::numbers::pi * std::pow(body.ball_radius, 3) * rho;
+    m.state.mass[body.first_node] = mass;
+    m.state.inv_mass[body.first_node] = 1 / mass;
+  }
+
+  // Initial velocity: translation plus rotation about the body's centre of mass.
+  for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
+    const Body& body = m.bodies[bi];
+    if (body.type != "deformable" && body.type != "rigid") continue;
+    const BodyDef& bd = def.bodies[bi];
+    Vec3 com = Vec3::Zero();
+    double mt = 0;
+    for (int i = body.first_node; i < body.first_node + body.node_count; ++i) {
+      com += m.state.mass[i] * m.info.X[i];
+      mt += m.state.mass[i];
+    }
+    com /= mt;
+    for (int i = body.first_node; i < body.first_node + body.node_count; ++i)
+      m.state.v[i] = bd.initial_velocity + bd.initial_angular_velocity.cross(m.info.X[i] - com);
+  }
+
+  // Node -> corner CSR, corners in increasing slot order.
+  std::size_t corners = 0;
+  for (auto& b : m.batches) {
+    b.corner_offset = corners;
+    corners += b.conn.size();
+  }
+  m.node_corner_start.assign(nodes + 1, 0);
+  for (const auto& b : m.batches)
+    for (int c : b.conn) ++m.node_corner_start[c + 1];
+  for (int i = 0; i < nodes; ++i) m.node_corner_start[i + 1] += m.node_corner_start[i];
+  m.corner_of_node.assign(corners, 0);
+  std::vector<int> fill(m.node_corner_start.begin(), m.node_corner_start.end() - 1);
+  for (const auto& b : m.batches)
+    for (std::size_t k = 0; k < b.conn.size(); ++k)
+      m.corner_of_node[fill[b.conn[k]]++] = b.corner_offset + k;
+  m.corner_f_int.assign(corners, Vec3::Zero());
+  m.corner_f_hg.assign(corners, Vec3::Zero());
+
+  // Constraints. Axisymmetric: nodes on the axis (x = 0) cannot move radially.
+  if (def.dimension == Dimension::axisymmetric)
+    for (int i = 0; i < nodes; ++i)
+      if (m.info.X[i].x() == 0.0) m.info.constraint[i][0] = 1;
+  if (def.dimension != Dimension::three_d)
+    for (int i = 0; i < nodes; ++i) m.info.constraint[i][2] = 1;  // 2D: z stays 0
+  for (const auto& bc : def.boundary_conditions) {
+    for (int i : select_nodes(m, bc.nodes, groups)) {
+      for (int k = 0; k < 3; ++k) {
+        if (bc.has_velocity) {
+          if (def.dimension != Dimension::three_d && k == 2) continue;
+          m.info.constraint[i][k] = 2;
+          m.info.prescribed[i][k] = bc.velocity[k];
+        } else if (bc.fix[k]) {
+          m.info.constraint[i][k] = 1;
+        }
+      }
+    }
+  }
+  // Rigid bodies: fixed or moving ones are their nodes' constraints (every
+  // component); free ones get their six degrees of freedom.
+  m.rigid_of_node.assign(nodes, -1);
+  for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
+    const Body& body = m.bodies[bi];
+    if (body.type != "rigid") continue;
+    const MotionDef& motion = def.bodies[bi].motion;
+    if (motion.kind == MotionDef::Kind::free) {
+      m.rigid.push_back(make_rigid_body(m, static_cast<int>(bi)));
+      const RigidBody& rb = m.rigid.back();
+      for (int i = body.first_node; i < body.first_node + body.node_count; ++i) {
+        m.rigid_of_node[i] = static_cast<int>(m.rigid.size()) - 1;
+        m.state.v[i] = rb.velocity + rb.omega.cross(rb.r0[i - body.first_node]);
+      }
+      continue;
+    }
+    for (int i = body.first_node; i < body.first_node + body.node_count; ++i)
+      for (int k = 0; k < 3; ++k) {
+        m.info.constraint[i][k] = motion.kind == MotionDef::Kind::fixed ? 1 : 2;
+        m.info.prescribed[i][k] = motion.kind == MotionDef::Kind::fixed ? 0.0 : motion.velocity[k];
+      }
+  }
+  for (int i = 0; i < nodes; ++i)
+    for (int k = 0; k < 3; ++k) {
+      if (m.info.constraint[i][k] == 1) m.state.v[i][k] = 0;
+      if (m.info.constraint[i][k] == 2) m.state.v[i][k] = m.info.prescribed[i][k];
+    }
+
+  // Output fields that need a model which computes them.
+  for (const std::string& f : def.output.fields) {
+    const bool plastic = f == "plastic_strain", heat = f == "temperature";
+    if (!plastic && !heat) continue;
+    bool any = false;
+    for (const auto& mat : m.materials)
+      any = any || (plastic ? materials::has_plastic_strain(mat) : materials::has_temperature(mat));
+    if (!any) {
+      SourceRef w{def.file, 0, "output.fields"};
+      throw SceneError(w, "'" + f + "': no material of this scene computes it (" +
+                              (plastic ? "j2_plasticity or johnson_cook" : "johnson_cook") + ")");
+    }
+  }
+
+  // Contact pairs: a deformable body against an analytic surface.
+  for (const auto& cd : def.contacts) {
+    const int a = m.body_index(cd.a), b = m.body_index(cd.b);
+    if (a < 0 || b < 0)
+      throw SceneError(cd.where, "unknown body '" + (a < 0 ? cd.a : cd.b) + "'");
+    // A rigid body has a mesh: it meets other bodies through its facets and
+    // surfaces through its nodes, as a deformable one does.
+    const bool a_def = m.bodies[a].type != "surface", b_def = m.bodies[b].type != "surface";
+    const bool rigid = m.bodies[a].type == "rigid" || m.bodies[b].type == "rigid";
+    if (rigid && cd.method == "penalty")
+      throw SceneError(cd.where, "penalty contact with a rigid body is not implemented (use bipotential)");
+    if (rigid && cd.orthotropic && cd.mu1 != cd.mu2)
+      throw SceneError(cd.where, "orthotropic friction with a rigid body is not implemented");
+    ContactPair p;
+    const bool a_ball = m.bodies[a].ball_radius > 0, b_ball = m.bodies[b].ball_radius > 0;
+    if (a_def && b_def && (a_ball || b_ball)) {
+      // A ball meets a deformable body's nodes; rigid against rigid (a
+      // mesh or another ball) has no contact search yet.
+      const int ball = a_ball ? a : b, other = a_ball ? b : a;
+      if (a == b) throw SceneError(cd.where, "a rigid ball has no self-contact");
+      if (m.bodies[other].type == "rigid")
+        throw SceneError(cd.where,
+                         "contact between two rigid bodies ('" + cd.a + "' and '" + cd.b +
+                             "') is not implemented (one of them can be a type: surface)");
+      p.kind = ContactPair::Kind::ball;
+      p.a = other;
+      p.b = ball;
+      // The facets the ball's centre meets (detect_contacts.cpp): those
+      // wider than the ball (corner 0 to the farthest corner, reference
+      // mesh); under smaller ones the body's nodes hold it.
+      const Body& body = m.bodies[other];
+      for (const auto& f : body_boundary(m, body).facets) {
+        double reach = 0;
+        for (int k = 1; k < 4 && f[k] >= 0; ++k)
+          reach = std::max(
+              reach, (m.info.X[body.first_node + f[k]] - m.info.X[body.first_node + f[0]]).norm());
+        if (reach > m.bodies[ball].ball_radius) p.ball_facets.push_back(f);
+      }
+    } else if (a_def && b_def) {
+      p.kind = ContactPair::Kind::bodies;
+      p.a = a;
+      p.b = b;
+    } else if (a_def || b_def) {
+      p.kind = ContactPair::Kind::surface;
+      p.a = a_def ? a : b;
+      p.b = a_def ? b : a;
+    } else {
+      throw SceneError(cd.where, "contact between '" + cd.a + "' and '" + cd.b +
+                                     "': two analytic surfaces cannot touch anything");
+    }
+    if (cd.method == "penalty") {
+      if (p.kind == ContactPair::Kind::bodies && p.a == p.b)
+        throw SceneError(cd.where, "penalty self-contact is not implemented (use bipotential)");
+      p.penalty = true;
+      p.penalty_scale = cd.penalty_scale;
+      p.springs_a = penalty_springs(m, p.a, cd.penalty_scale);
+      if (p.kind == ContactPair::Kind::bodies) p.springs_b = penalty_springs(m, p.b, cd.penalty_scale);
+    }
+    p.mu = cd.mu1;
+    p.orthotropic = cd.orthotropic && cd.mu1 != cd.mu2;
+    p.mu2 = cd.mu2;
+    p.friction_direction = cd.friction_direction;
+    p.name = cd.a + "~" + cd.b;
+    m.contacts.push_back(p);
+  }
+  return m;
+}
+
+}  // namespace impact

@@ -1,0 +1,37 @@
+// The pieces build_model() (build_model.cpp) assembles a Model from, one
+// file each; private to setup/.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "material.hpp"
+#include "model/model.hpp"
+#include "scene/scene_def.hpp"
+
+namespace impact {
+
+inline constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+// The engine's material of a scene's definition (materials.cpp).
+materials::Material make_material(const MaterialDef& d);
+
+// The mesh topology of a scene's element name; hex8_full runs a hex8 mesh
+// (materials.cpp).
+ElementType element_type(const BodyDef& b);
+
+// The global ids of the nodes a box or a node group selects; SceneError when
+// none, or the body has no nodes of its own (select_nodes.cpp). `groups`:
+// per body, its mesh's node groups in body-local ids.
+std::vector<int> select_nodes(const Model& m, const NodeSelectDef& sel,
+                              const std::vector<std::map<std::string, std::vector<int>>>& groups);
+
+// The penalty springs of a body's boundary nodes (penalty_springs.cpp).
+ContactPair::PenaltySprings penalty_springs(const Model& m, int body, double scale);
+
+// A free rigid body's mass, centre and inertia from its mesh, at its initial
+// position and velocity (rigid_bodies.cpp).
+RigidBody make_rigid_body(const Model& m, int body_index);
+
+}  // namespace impact

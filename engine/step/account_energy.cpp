@@ -1,0 +1,148 @@
+// The energy balance of SCENE.md at t^n (DESIGN.md stage "account_energy").
+//
+// Work of the internal, hourglass and external forces by the trapezoidal
+// rule on the last position increment (Belytschko, Liu & Moran 2000,
+// Sec. 6.2.3):  W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n),
+// x^n - x^{n-1} = dt_{n-1/2} v^{n-1/2}. Kinetic energy from the velocity at
+// t^n (velocity_at_n, model/step_types.hpp); a free rigid body's in the product form
+// of its half steps (below). Because these are measured differently from the
+// kinetic change, their sum drifts when the integration goes wrong: an
+// unstable run shows as a growing energy_error.
+//
+// Sums run over fixed node blocks per body, in order: the same result for any
+// thread count.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "step/stages.hpp"
+
+namespace impact {
+namespace {
+
+// kinetic, internal, hourglass, external, contact work, friction, surface work
+using Sums = std::array<double, 7>;
+
+Sums body_sums(const Model& m, const StepTimes& st, int first, int count) {
+  const auto& s = m.state;
+  const double h = st.dt_prev;
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<int>(first, first + count, 2048), Sums{},
+      [&](const tbb::blocked_range<int>& r, Sums acc) {
+        for (int i = r.begin(); i < r.end(); ++i) {
+          const Vec3 dx = h * s.v_old[i];
+          acc[1] += 0.5 * dx.dot(s.f_int_old[i] + s.f_int[i]);
+          acc[2] += 0.5 * dx.dot(s.f_hg_old[i] + s.f_hg[i]);
+          acc[3] += 0.5 * dx.dot(s.f_ext_old[i] + s.f_ext[i]);
+          // Contact: the work taken out of the body, on the displacement
+          // relative to the surface; the surface's own motion does external work.
+          const Vec3 fn = s.fc_normal_old[i] + s.fc_normal[i];
+          const Vec3 ft = s.fc_tangent_old[i] + s.fc_tangent[i];
+          if (h == 0 && (s.fc_normal[i].squaredNorm() + s.fc_tangent[i].squaredNorm() > 0)) {
+            // t = 0: no step behind to measure work on. An impulse P at t^0
+            // is an instantaneous impact (a body placed touching a surface
+            // while moving into it): it takes -P . (u^- + u^+) / 2 with u^-
+            // the initial and u^+ the new velocity relative to the surface
+            // (DESIGN.md). A node merely held (u^- = u^+ = 0) gives nothing.
+            const Vec3 mean_u = 0.5 * (s.v_old[i] + s.v[i]) - s.fc_surface_velocity[i];
+            acc[4] -= st.dt_n * s.fc_normal[i].dot(mean_u);
+            acc[5] -= st.dt_n * s.fc_tangent[i].dot(mean_u);
+            acc[6] += st.dt_n * (s.fc_normal[i] + s.fc_tangent[i]).dot(s.fc_surface_velocity[i]);
+          } else if (fn.squaredNorm() + ft.squaredNorm() > 0) {
+            const Vec3 dw = 0.5 * h * (s.fc_surface_velocity_old[i] + s.fc_surface_velocity[i]);
+            acc[4] -= 0.5 * (dx - dw).dot(fn);
+            acc[5] -= 0.5 * (dx - dw).dot(ft);
+            acc[6] += 0.5 * dw.dot(fn + ft);
+          }
+          const Vec3 vn = velocity_at_n(s, st, i);
+          acc[0] += 0.5 * s.mass[i] * vn.squaredNorm();
+        }
+        return acc;
+      },
+      [](Sums a, const Sums& b) {
+        for (std::size_t k = 0; k < a.size(); ++k) a[k] += b[k];
+        return a;
+      });
+}
+
+}  // namespace
+
+void account_energy(Model& m, const StepTimes& st, Energies& e) {
+  auto& s = m.state;
+  const int nb = static_cast<int>(m.bodies.size());
+  e.body_kinetic.resize(nb);
+  e.body_internal.resize(nb);
+  double kinetic = 0;
+  // Contact terms accumulate in the (persistent) totals of Energies.
+  double contact_work = e.contact_work, friction = e.friction;
+  double surface_work = e.external - e.external_nodal;
+  for (int b = 0; b < nb; ++b) {
+    const Body& body = m.bodies[b];
+    if (body.node_count == 0) continue;
+    Sums sm = body_sums(m, st, body.first_node, body.node_count);
+    for (const RigidBody& rb : m.rigid) {
+      if (rb.body != b) continue;
+      // A free rigid body's kinetic energy from its own mass and inertia
+      // (the nodes' lumped masses only approximate the inertia), at t^n in
+      // the product form of the two half steps, 1/2 M V^{n-1/2} . V^{n+1/2}
+      // + 1/2 omega^{n-1/2} . I omega^{n+1/2} (at t = 0: the initial
+      // motion). With the trapezoidal work of the forces this is the
+      // energy central difference conserves exactly: K^n - K^{n-1} =
+      // 1/2 V^{n-1/2} . (P^{n-1} + P^n) is the work of the impulses P at
+      // t^{n-1} and t^n over dx = dt V^{n-1/2}, for constant steps. The
+      // interpolated v^n of velocity_at_n is off by M |dV|^2 / 8 at an
+      // impulse dV: a whole body stopped at once (a rigid ball landing) would
+      // show a quarter of its kinetic energy as a one-step balance error,
+      // enough to trip the 10% stop, where a deformable body's nodes arrive a
+      // few at a time.
+      sm[0] = st.dt_prev > 0
+                  ? rb.kinetic_energy_product(rb.velocity_old, rb.velocity, rb.omega_old, rb.omega)
+                  : rb.kinetic_energy(rb.velocity_old, rb.omega_old);
+      // A ball's contact torque (tangential forces R from its centre node)
+      // works on its rotation, by the same trapezoid (at t = 0: the impulse
+      // on the mean spin), as friction: the normal force has no arm.
+      if (st.dt_prev == 0)
+        sm[5] -= st.dt_n * rb.contact_torque.dot(0.5 * (rb.omega_old + rb.omega));
+      else
+        sm[5] -= 0.5 * st.dt_prev * rb.omega_old.dot(rb.contact_torque_old + rb.contact_torque);
+    }
+    kinetic += sm[0];
+    e.internal += sm[1];
+    e.hourglass += sm[2];
+    e.external_nodal += sm[3];
+    contact_work += sm[4];
+    friction += sm[5];
+    surface_work += sm[6];
+    e.body_kinetic[b] = sm[0];
+    e.body_internal[b] += sm[1] + sm[2];
+  }
+  e.kinetic = kinetic;
+  e.contact_work = contact_work;
+  e.friction = friction;
+  e.external = e.external_nodal + surface_work;
+  const double external = e.external;
+  e.scale = std::max({e.scale, e.kinetic, e.internal, std::abs(external), e.initial});
+  const double balance =
+      e.kinetic + e.internal + e.hourglass + e.contact_work + e.friction - external - e.initial;
+  e.error = e.scale > 0 ? balance / e.scale : 0.0;
+  if (st.step >= kEnergyGraceSteps) e.max_abs_error = std::max(e.max_abs_error, std::abs(e.error));
+  // The forces at x^n become the old ones of the next step. The impulses of
+  // t = 0 were counted whole, by the impulse formula: they take no part in
+  // the next trapezoid.
+  if (st.dt_prev == 0) {
+    for (auto* a : {&s.fc_normal, &s.fc_tangent}) std::fill(a->begin(), a->end(), Vec3::Zero());
+    for (RigidBody& rb : m.rigid) rb.contact_torque = Vec3::Zero();
+  }
+  for (RigidBody& rb : m.rigid) std::swap(rb.contact_torque_old, rb.contact_torque);
+  std::swap(s.f_int_old, s.f_int);
+  std::swap(s.f_hg_old, s.f_hg);
+  std::swap(s.f_ext_old, s.f_ext);
+  std::swap(s.fc_normal_old, s.fc_normal);
+  std::swap(s.fc_tangent_old, s.fc_tangent);
+  std::swap(s.fc_surface_velocity_old, s.fc_surface_velocity);
+}
+
+}  // namespace impact

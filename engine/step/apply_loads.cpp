@@ -1,0 +1,18 @@
+// External forces at x^n (DESIGN.md stage 2): gravity, f = m g on every node
+// of a deformable body. Tractions and pressure loads come with their issue.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "step/stages.hpp"
+
+namespace impact {
+
+void apply_loads(Model& m) {
+  const Vec3 g = m.gravity;
+  auto& s = m.state;
+  tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i < r.end(); ++i) s.f_ext[i] = s.mass[i] * g;
+  });
+}
+
+}  // namespace impact

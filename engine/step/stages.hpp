@@ -1,0 +1,34 @@
+// The stages of one explicit step (DESIGN.md "The step"), each a free
+// function in the file named after it. Simulation::step() calls them in
+// order: compute_internal_forces (elements/), apply_loads,
+// predict_velocities, detect_contacts and solve_contacts (contact/),
+// advance_positions, account_energy (here), write_outputs (output/).
+#pragma once
+
+#include "contact/contact.hpp"
+#include "elements/compute_internal_forces.hpp"
+#include "model/model.hpp"
+#include "model/step_types.hpp"
+
+namespace impact {
+
+// f_ext: gravity (and, later, tractions). Constraint reactions are added by
+// predict_velocities, which knows the velocity the constraint must reach.
+void apply_loads(Model& m);
+
+// v* = v^{n-1/2} + dt_n M^{-1} (f_ext + f_contact - f_int - f_hg), f_contact
+// holding the penalty forces of the step; constrained components
+// set to their prescribed value, the reaction that takes stored in f_ext.
+// Keeps v^{n-1/2} in v_old.
+void predict_velocities(Model& m, const StepTimes& st);
+
+// x^{n+1} = x^n + dt_{n+1/2} v^{n+1/2}.
+void advance_positions(Model& m, const StepTimes& st);
+
+// The balance of SCENE.md at t^n (Belytschko, Liu & Moran 2000, Sec. 6.2.3):
+// W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n) for internal,
+// hourglass and external forces; kinetic energy from v^n (a free rigid
+// body's: 1/2 M V^{n-1/2} . V^{n+1/2} + 1/2 omega^{n-1/2} . I omega^{n+1/2}).
+void account_energy(Model& m, const StepTimes& st, Energies& e);
+
+}  // namespace impact
