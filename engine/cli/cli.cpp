@@ -137,11 +137,11 @@ void describe(const Simulation& sim, std::ostream& out) {
   }
   out << "bodies\n";
   for (const Body& b : m.bodies) {
-    out << "  " << b.name << ": " << b.type;
+    out << "  " << b.name << ": " << body_type_name(b.type);
     if (b.ball_radius > 0) {
       out << " ball, radius " << fmt(b.ball_radius) << " m, mass "
           << fmt(m.state.mass[b.first_node]) << " kg";
-    } else if (b.type != "surface") {
+    } else if (b.type != BodyType::surface) {
       int ne = 0;
       std::string type;
       for (int bi : b.batches) {

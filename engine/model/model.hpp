@@ -100,9 +100,23 @@ struct ElementBatch {
   }
 };
 
+// Strings stay in the scene layer (scene/): the model holds enums and
+// indices, resolved once by setup/, so the step and the history rows
+// compare no strings.
+enum class BodyType { deformable, rigid, surface };
+// The scene's name of a body type (messages, `impact check`).
+inline const char* body_type_name(BodyType t) {
+  switch (t) {
+    case BodyType::deformable: return "deformable";
+    case BodyType::rigid: return "rigid";
+    case BodyType::surface: return "surface";
+  }
+  return "deformable";
+}
+
 struct Body {
   std::string name;
-  std::string type;       // deformable | rigid | surface
+  BodyType type = BodyType::deformable;
   int first_node = 0, node_count = 0;
   std::vector<int> batches;
   int def_index = 0;      // index in SceneDef::bodies
@@ -188,6 +202,16 @@ struct ContactPair {
   int active = 0;
 };
 
+// One history probe (SCENE.md "Outputs"), resolved to indices: a body
+// probe's body, a pair probe's contact pair.
+struct Probe {
+  enum class Quantity { bbox, velocity, angular_velocity, position, energy, normal_force, tangential_force };
+  Quantity quantity = Quantity::bbox;
+  int body = -1;  // body probes
+  int pair = -1;  // pair probes (index in Model::contacts)
+  bool on_pair() const { return quantity == Quantity::normal_force || quantity == Quantity::tangential_force; }
+};
+
 struct Model {
   SceneDef def;
   Dimension dimension = Dimension::three_d;
@@ -199,6 +223,7 @@ struct Model {
   std::vector<Body> bodies;
   std::vector<ContactPair> contacts;
   std::vector<RigidBody> rigid;      // the free rigid bodies
+  std::vector<Probe> probes;         // output.probes, in the scene's order
   std::vector<int> rigid_of_node;    // per node: its index in `rigid`, or -1
   Vec3 gravity = Vec3::Zero();
 

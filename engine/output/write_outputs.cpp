@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -11,16 +12,6 @@ namespace impact {
 namespace {
 
 namespace fs = std::filesystem;
-
-int pair_of_probe(const Model& m, const ProbeDef& p) {
-  for (int k = 0; k < static_cast<int>(m.contacts.size()); ++k) {
-    const ContactPair& c = m.contacts[k];
-    const std::string& a = m.bodies[c.a].name;
-    const std::string& b = m.bodies[c.b].name;
-    if ((a == p.pair_a && b == p.pair_b) || (a == p.pair_b && b == p.pair_a)) return k;
-  }
-  return -1;
-}
 
 std::string num(double v) {
   char buf[32];
@@ -40,6 +31,16 @@ int vtk_cell_type(ElementType t) {
   return 0;
 }
 
+// The frame fields of SCENE.md, one bit each (resolved once from
+// output.fields in the constructor).
+constexpr const char* kFrameFields[] = {"displacement", "velocity",       "contact_force", "stress",
+                                        "von_mises",    "plastic_strain", "pressure",      "temperature"};
+unsigned field_bit(const char* name) {
+  for (unsigned k = 0; k < std::size(kFrameFields); ++k)
+    if (std::strcmp(kFrameFields[k], name) == 0) return 1u << k;
+  return 0;
+}
+
 double von_mises(const Vec6& s) {
   const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
   return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
@@ -51,23 +52,31 @@ std::vector<std::string> history_columns(const Model& m) {
   std::vector<std::string> cols{"time",    "step",        "dt",           "kinetic",
                                 "internal", "hourglass",  "contact_work", "friction_dissipation",
                                 "external_work", "energy_error"};
-  for (const ProbeDef& p : m.def.output.probes) {
-    const std::string& b = p.body;
-    if (p.quantity == "bbox")
-      for (const char* s : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
-        cols.push_back(b + "." + s);
-    else if (p.quantity == "velocity")
-      for (const char* s : {"vx", "vy", "vz"}) cols.push_back(b + "." + s);
-    else if (p.quantity == "angular_velocity")
-      for (const char* s : {"wx", "wy", "wz"}) cols.push_back(b + "." + s);
-    else if (p.quantity == "position")
-      for (const char* s : {"cx", "cy", "cz"}) cols.push_back(b + "." + s);
-    else if (p.quantity == "energy")
-      for (const char* s : {"kinetic", "internal"}) cols.push_back(b + "." + s);
-    else if (p.quantity == "normal_force")
-      cols.push_back(p.pair_a + "~" + p.pair_b + ".fn");
-    else if (p.quantity == "tangential_force")
-      cols.push_back(p.pair_a + "~" + p.pair_b + ".ft");
+  using Q = Probe::Quantity;
+  for (std::size_t k = 0; k < m.probes.size(); ++k) {
+    const Probe& p = m.probes[k];
+    const ProbeDef& d = m.def.output.probes[k];
+    const std::string& b = d.body;
+    const std::string pair = d.pair_a + "~" + d.pair_b;
+    switch (p.quantity) {
+      case Q::bbox:
+        for (const char* s : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) cols.push_back(b + "." + s);
+        break;
+      case Q::velocity:
+        for (const char* s : {"vx", "vy", "vz"}) cols.push_back(b + "." + s);
+        break;
+      case Q::angular_velocity:
+        for (const char* s : {"wx", "wy", "wz"}) cols.push_back(b + "." + s);
+        break;
+      case Q::position:
+        for (const char* s : {"cx", "cy", "cz"}) cols.push_back(b + "." + s);
+        break;
+      case Q::energy:
+        for (const char* s : {"kinetic", "internal"}) cols.push_back(b + "." + s);
+        break;
+      case Q::normal_force: cols.push_back(pair + ".fn"); break;
+      case Q::tangential_force: cols.push_back(pair + ".ft"); break;
+    }
   }
   return cols;
 }
@@ -84,6 +93,7 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
   end_time_ = m.def.end_time;
   interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
   frames_total_ = m.def.output.frames;
+  for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f.c_str());
   start_ = last_progress_ = std::chrono::steady_clock::now();
 }
 
@@ -112,17 +122,17 @@ void OutputWriter::history_row(const StepView& sim) {
   row << num(st.t) << "," << st.step << "," << num(st.dt_next) << "," << num(e.kinetic) << ","
       << num(e.internal) << "," << num(e.hourglass) << "," << num(e.contact_work) << ","
       << num(e.friction) << "," << num(e.external) << "," << num(e.error);
-  for (const ProbeDef& p : m.def.output.probes) {
-    if (p.quantity == "normal_force" || p.quantity == "tangential_force") {
-      const int k = pair_of_probe(m, p);
-      const ContactPair& c = m.contacts[k];
-      row << "," << num(p.quantity == "normal_force" ? c.normal_force : c.tangential_force.norm());
+  using Q = Probe::Quantity;
+  for (const Probe& p : m.probes) {
+    if (p.on_pair()) {
+      const ContactPair& c = m.contacts[p.pair];
+      row << "," << num(p.quantity == Q::normal_force ? c.normal_force : c.tangential_force.norm());
       continue;
     }
-    const int b = m.body_index(p.body);
+    const int b = p.body;
     const Body& body = m.bodies[b];
     const int i0 = body.first_node, i1 = body.first_node + body.node_count;
-    if (p.quantity == "bbox") {
+    if (p.quantity == Q::bbox) {
       Vec3 lo = m.state.x[i0], hi = lo;
       for (int i = i0; i < i1; ++i) {
         lo = lo.cwiseMin(m.state.x[i]);
@@ -131,7 +141,7 @@ void OutputWriter::history_row(const StepView& sim) {
       lo.array() -= body.ball_radius;  // a rigid ball: its centre +- R
       hi.array() += body.ball_radius;
       for (int k = 0; k < 3; ++k) row << "," << num(lo[k]) << "," << num(hi[k]);
-    } else if (p.quantity == "energy") {
+    } else if (p.quantity == Q::energy) {
       row << "," << num(e.body_kinetic[b]) << "," << num(e.body_internal[b]);
     } else {
       double mt = 0;
@@ -142,15 +152,15 @@ void OutputWriter::history_row(const StepView& sim) {
         mv += m.state.mass[i] * sim.velocity_at_n(i);
       }
       const Vec3 com = mx / mt, vel = mv / mt;
-      Vec3 out = p.quantity == "velocity" ? vel : com;
-      if (p.quantity == "angular_velocity" && body.ball_radius > 0) {
+      Vec3 out = p.quantity == Q::velocity ? vel : com;
+      if (p.quantity == Q::angular_velocity && body.ball_radius > 0) {
         // A ball's node is its centre: its spin is its rigid body's, at t^n
         // (weighted as velocity_at_n weighs the half steps).
         out = Vec3::Zero();
         const double w = half_step_weight(sim.times());
         for (const RigidBody& rb : m.rigid)
           if (rb.body == b) out = rb.omega_old + w * (rb.omega - rb.omega_old);
-      } else if (p.quantity == "angular_velocity") {
+      } else if (p.quantity == Q::angular_velocity) {
         // omega = I^{-1} L about the centre of mass (lumped point masses).
         Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
         Vec3 L = Vec3::Zero();
@@ -171,12 +181,7 @@ void OutputWriter::history_row(const StepView& sim) {
 
 void OutputWriter::frame(const StepView& sim) {
   const Model& m = sim.model();
-  const auto& fields = m.def.output.fields;
-  auto wants = [&](const char* f) {
-    for (const auto& s : fields)
-      if (s == f) return true;
-    return false;
-  };
+  auto wants = [&](const char* f) { return (fields_ & field_bit(f)) != 0; };
   char idx[16];
   std::snprintf(idx, sizeof idx, "%06d", frames_written_);
   for (int bi = 0; bi < static_cast<int>(m.bodies.size()); ++bi) {

@@ -227,7 +227,7 @@ bool Simulation::step() {
   }
   advance_positions(model_, st);
   for (Body& b : model_.bodies)
-    if (b.type == "surface") b.surface.offset += st.dt_next * b.velocity;
+    if (b.type == BodyType::surface) b.surface.offset += st.dt_next * b.velocity;
   const double remaining = model_.def.end_time - st.t;
   st.t = remaining <= st.dt_next * (1 + 1e-9) ? model_.def.end_time : st.t + st.dt_next;
   st.dt_prev = st.dt_next;

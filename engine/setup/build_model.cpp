@@ -15,6 +15,41 @@
 #include "setup/setup_parts.hpp"
 
 namespace impact {
+namespace {
+
+// The probes of output.probes as indices and enums (the loader has checked
+// the names and quantities against the scene).
+std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& defs) {
+  using Q = Probe::Quantity;
+  static const std::pair<const char*, Q> kQuantities[] = {
+      {"bbox", Q::bbox},         {"velocity", Q::velocity},         {"angular_velocity", Q::angular_velocity},
+      {"position", Q::position}, {"energy", Q::energy},             {"normal_force", Q::normal_force},
+      {"tangential_force", Q::tangential_force}};
+  std::vector<Probe> out;
+  for (const ProbeDef& d : defs) {
+    Probe p;
+    bool known = false;
+    for (const auto& [name, q] : kQuantities)
+      if (d.quantity == name) p.quantity = q, known = true;
+    if (!known) throw SceneError(d.where, "unknown probe quantity '" + d.quantity + "'");
+    if (p.on_pair()) {
+      for (int k = 0; k < static_cast<int>(m.contacts.size()) && p.pair < 0; ++k) {
+        const std::string& a = m.bodies[m.contacts[k].a].name;
+        const std::string& b = m.bodies[m.contacts[k].b].name;
+        if ((a == d.pair_a && b == d.pair_b) || (a == d.pair_b && b == d.pair_a)) p.pair = k;
+      }
+      if (p.pair < 0)
+        throw SceneError(d.where, "no contact pair [" + d.pair_a + ", " + d.pair_b + "] to probe");
+    } else {
+      p.body = m.body_index(d.body);
+      if (p.body < 0) throw SceneError(d.where, "unknown body '" + d.body + "'");
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
 
 AnalyticSurface make_surface(const ShapeDef& shape) {
   if (shape.kind == "sphere")
@@ -49,7 +84,7 @@ Model build_model(const SceneDef& def) {
     const BodyDef& bd = def.bodies[bi];
     Body body;
     body.name = bd.name;
-    body.type = bd.type;
+    body.type = bd.type == "rigid" ? BodyType::rigid : bd.type == "surface" ? BodyType::surface : BodyType::deformable;
     body.def_index = static_cast<int>(bi);
     if (bd.type == "rigid" && !bd.shape.kind.empty()) {
       // A rigid ball: its centre is its one node (mass and inertia:
@@ -87,7 +122,7 @@ Model build_model(const SceneDef& def) {
   m.info.prescribed.assign(nodes, Vec3::Zero());
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
     Body& body = m.bodies[bi];
-    if (body.type != "deformable" && body.type != "rigid") continue;
+    if (body.type == BodyType::surface) continue;
     const BodyDef& bd = def.bodies[bi];
     const Mesh& mesh = meshes[bi];
     for (int i = 0; i < body.node_count; ++i) {
@@ -105,7 +140,7 @@ Model build_model(const SceneDef& def) {
     b.body = static_cast<int>(bi);
     b.material = mat;
     b.hourglass = bd.hourglass;
-    b.rigid = body.type == "rigid";
+    b.rigid = body.type == BodyType::rigid;
     b.npe = nodes_per_element(mesh.type);
     if (bd.element == "hex8_full") b.points = 8;
     // Constant-strain and fully integrated elements have no hourglass modes
@@ -135,7 +170,7 @@ Model build_model(const SceneDef& def) {
   // Initial velocity: translation plus rotation about the body's centre of mass.
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
     const Body& body = m.bodies[bi];
-    if (body.type != "deformable" && body.type != "rigid") continue;
+    if (body.type == BodyType::surface) continue;
     const BodyDef& bd = def.bodies[bi];
     Vec3 com = Vec3::Zero();
     double mt = 0;
@@ -190,7 +225,7 @@ Model build_model(const SceneDef& def) {
   m.rigid_of_node.assign(nodes, -1);
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
     const Body& body = m.bodies[bi];
-    if (body.type != "rigid") continue;
+    if (body.type != BodyType::rigid) continue;
     const MotionDef& motion = def.bodies[bi].motion;
     if (motion.kind == MotionDef::Kind::free) {
       m.rigid.push_back(make_rigid_body(m, static_cast<int>(bi)));
@@ -234,8 +269,8 @@ Model build_model(const SceneDef& def) {
       throw SceneError(cd.where, "unknown body '" + (a < 0 ? cd.a : cd.b) + "'");
     // A rigid body has a mesh: it meets other bodies through its facets and
     // surfaces through its nodes, as a deformable one does.
-    const bool a_def = m.bodies[a].type != "surface", b_def = m.bodies[b].type != "surface";
-    const bool rigid = m.bodies[a].type == "rigid" || m.bodies[b].type == "rigid";
+    const bool a_def = m.bodies[a].type != BodyType::surface, b_def = m.bodies[b].type != BodyType::surface;
+    const bool rigid = m.bodies[a].type == BodyType::rigid || m.bodies[b].type == BodyType::rigid;
     if (rigid && cd.method == "penalty")
       throw SceneError(cd.where, "penalty contact with a rigid body is not implemented (use bipotential)");
     if (rigid && cd.orthotropic && cd.mu1 != cd.mu2)
@@ -247,7 +282,7 @@ Model build_model(const SceneDef& def) {
       // mesh or another ball) has no contact search yet.
       const int ball = a_ball ? a : b, other = a_ball ? b : a;
       if (a == b) throw SceneError(cd.where, "a rigid ball has no self-contact");
-      if (m.bodies[other].type == "rigid")
+      if (m.bodies[other].type == BodyType::rigid)
         throw SceneError(cd.where,
                          "contact between two rigid bodies ('" + cd.a + "' and '" + cd.b +
                              "') is not implemented (one of them can be a type: surface)");
@@ -292,6 +327,7 @@ Model build_model(const SceneDef& def) {
     p.name = cd.a + "~" + cd.b;
     m.contacts.push_back(p);
   }
+  m.probes = resolve_probes(m, def.output.probes);
   return m;
 }
 

@@ -10,12 +10,12 @@ std::vector<int> select_nodes(const Model& m, const NodeSelectDef& sel,
   const int b = m.body_index(sel.body);
   if (b < 0) throw SceneError(sel.where, "unknown body '" + sel.body + "'");
   const Body& body = m.bodies[b];
-  if (body.type == "rigid")
+  if (body.type == BodyType::rigid)
     throw SceneError(sel.where, "body '" + sel.body +
                                     "' is rigid: it moves as a whole, give its motion (free, fixed "
                                     "or {velocity: [..]}) instead of boundary conditions");
-  if (body.type != "deformable")
-    throw SceneError(sel.where, "body '" + sel.body + "' has no nodes (it is a " + body.type + ")");
+  if (body.type != BodyType::deformable)
+    throw SceneError(sel.where, "body '" + sel.body + "' has no nodes (it is a " + std::string(body_type_name(body.type)) + ")");
   std::vector<int> out;
   if (sel.has_box) {
     // Inclusive, with a tolerance of 1e-9 of the body's size so that a box
