@@ -1,0 +1,110 @@
+// The contacts: and boundary_conditions: sections.
+#include "scene/scene_reader.hpp"
+
+namespace impact::scene_reader {
+
+// ---------------------------------------------------------------- contacts
+
+ContactDef SceneReader::read_contact(const Value& v) {
+  const Map m(v, {"pair", "method", "friction", "friction_direction", "penalty"});
+  ContactDef c;
+  c.where = v.where();
+  const Value pair = m.get("pair");
+  if (!pair.is_list() || pair.items().size() != 2)
+    pair.fail("expected a pair [body, body], got " + pair.shown());
+  const BodyDef& a = body_named(pair.items()[0]);
+  const BodyDef& b = body_named(pair.items()[1]);
+  if (a.type == "surface" && b.type == "surface")
+    pair.fail("a contact needs a deformable body ('" + a.name + "' and '" + b.name +
+              "' are surfaces)");
+  for (std::size_t i = 0; i < s_.contacts.size(); ++i)
+    if (same_pair(a.name, b.name, s_.contacts[i].a, s_.contacts[i].b))
+      pair.fail("duplicate contact pair (also contacts." + std::to_string(i) + ")");
+  c.a = a.name;
+  c.b = b.name;
+
+  if (auto x = m.find("method"))
+    c.method = x->choice("contact method", {"bipotential", "penalty"});
+  if (auto x = m.find("friction")) {
+    if (x->is_list()) {
+      if (x->items().size() != 2) x->fail("expected mu or [mu1, mu2], got " + x->shown());
+      if (planar())
+        x->fail("orthotropic friction [mu1, mu2] needs a 3d scene (a 2D contact has one tangent)");
+      c.mu1 = x->items()[0].non_negative();
+      c.mu2 = x->items()[1].non_negative();
+      c.orthotropic = true;
+    } else {
+      c.mu1 = c.mu2 = x->non_negative();
+    }
+  }
+  // Read whatever the method or friction: a study that varies those with
+  // --set must not have to delete these keys.
+  if (auto x = m.find("friction_direction")) c.friction_direction = unit_vector(*x);
+  if (auto x = m.find("penalty")) c.penalty_scale = Map(*x, {"scale"}).get("scale").positive();
+  return c;
+}
+
+// ----------------------------------------------------- boundary conditions
+
+BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
+  const Map m(v, {"nodes", "fix", "velocity"});
+  BoundaryConditionDef bc;
+  bc.where = v.where();
+  NodeSelectDef& sel = bc.nodes;
+  const Value nodes_value = m.get("nodes");
+  sel.where = nodes_value.where();
+  const Map nodes(nodes_value, {"body", "box", "group"});
+  const Value body = nodes.get("body");
+  sel.body = body_named(body).name;
+  if (body_named(body).type == "rigid")
+    body.fail("'" + sel.body +
+              "' is rigid: it moves as a whole, give its motion (free, fixed or {velocity: [..]}) "
+              "instead of boundary conditions");
+  if (body_named(body).type != "deformable")
+    body.fail("'" + sel.body +
+              "' is a surface; boundary conditions hold nodes of deformable bodies");
+  const auto box = nodes.find("box");
+  const auto group = nodes.find("group");
+  if (box && group) group->fail("give box or group, not both");
+  if (!box && !group) nodes.fail("give box: [[min], [max]] or group: NAME");
+  if (box) {
+    if (!box->is_list() || box->items().size() != 2)
+      box->fail("expected [[min], [max]], got " + box->shown());
+    sel.has_box = true;
+    sel.box_min = box_corner(box->items()[0]);
+    sel.box_max = box_corner(box->items()[1]);
+    for (int i = 0; i < 3; ++i)
+      if (sel.box_min[i] > sel.box_max[i])
+        box->fail(std::string("min exceeds max in ") + char('x' + i) + " (" +
+                  number_text(sel.box_min[i]) + " > " + number_text(sel.box_max[i]) + ")");
+    if (planar() && !(sel.box_min.z() <= 0 && sel.box_max.z() >= 0))
+      box->fail("in a 2D scene the box must contain z = 0, the plane of the nodes");
+  }
+  if (group) {
+    sel.group = group->text();
+    if (sel.group.empty()) group->fail("must not be empty");
+  }
+
+  const auto fix = m.find("fix");
+  const auto velocity = m.find("velocity");
+  if (fix && velocity) velocity->fail("give fix or velocity, not both");
+  if (!fix && !velocity) m.fail("give fix: [x, y, z] (a subset) or velocity: [vx, vy, vz]");
+  if (fix) {
+    if (!fix->is_list() || fix->items().empty())
+      fix->fail("expected the components to fix, e.g. [x, y], got " + fix->shown());
+    for (const Value& c : fix->items()) {
+      const int i = c.choice("component", {"x", "y", "z"})[0] - 'x';
+      if (i == 2 && planar())
+        c.fail("z is not a degree of freedom in a " + dimension_name() + " scene");
+      if (bc.fix[i]) c.fail("listed twice");
+      bc.fix[i] = true;
+    }
+  }
+  if (velocity) {
+    bc.has_velocity = true;
+    bc.velocity = vector(*velocity);
+  }
+  return bc;
+}
+
+}  // namespace impact::scene_reader

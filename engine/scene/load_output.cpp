@@ -1,0 +1,91 @@
+// The output: section: directory, frames and their fields, history
+// interval and probes.
+#include "scene/scene_reader.hpp"
+
+namespace impact::scene_reader {
+namespace {
+
+const Names kFields{"displacement",   "velocity",    "acceleration", "stress",   "contact_force",
+                    "plastic_strain", "temperature", "von_mises",    "pressure", "body"};
+const Names kBodyQuantities{"bbox", "velocity", "position", "energy", "angular_velocity"};
+const Names kPairQuantities{"normal_force", "tangential_force"};
+
+}  // namespace
+
+void SceneReader::read_output(const Map& root) {
+  OutputDef& out = s_.output;
+  out.where = root.where_of("output");
+  // SCENE.md is silent: 200 history rows over the run.
+  out.history_interval = s_.end_time / 200;
+  const auto v = root.find("output");
+  if (!v) return;
+  const Map m(*v, {"dir", "frames", "fields", "history_interval", "probes"});
+  if (auto x = m.find("dir")) {
+    out.dir = x->text();
+    if (out.dir.empty()) x->fail("must not be empty");
+  }
+  if (auto x = m.find("frames")) out.frames = x->integer(0);
+  if (auto x = m.find("fields")) {
+    out.fields.clear();
+    for (const Value& f : x->items()) {
+      const std::string name = f.choice("field", kFields);
+      if (std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end())
+        f.fail("listed twice");
+      out.fields.push_back(name);
+    }
+  }
+  if (auto x = m.find("history_interval")) out.history_interval = x->positive();
+  if (auto x = m.find("probes")) {
+    for (const Value& item : x->items()) {
+      const ProbeDef p = read_probe(item);
+      for (std::size_t i = 0; i < out.probes.size(); ++i) {
+        const ProbeDef& q = out.probes[i];
+        if (q.quantity == p.quantity && q.body == p.body &&
+            same_pair(q.pair_a, q.pair_b, p.pair_a, p.pair_b))
+          item.fail("duplicate probe (also output.probes." + std::to_string(i) + ")");
+      }
+      out.probes.push_back(p);
+    }
+  }
+}
+
+ProbeDef SceneReader::read_probe(const Value& v) {
+  const Map m(v, {"body", "pair", "quantity"});
+  ProbeDef p;
+  p.where = v.where();
+  const auto body = m.find("body");
+  const auto pair = m.find("pair");
+  if (body && pair) pair->fail("give body or pair, not both");
+  if (!body && !pair) m.fail("give body: NAME or pair: [a, b]");
+  const Value quantity = m.get("quantity");
+  if (body) {
+    const BodyDef& b = body_named(*body);
+    if (b.type == "surface")
+      body->fail("'" + b.name + "' is a surface; probes read deformable and rigid bodies");
+    p.body = b.name;
+    if (contains(kPairQuantities, quantity.scalar()))
+      quantity.fail(quantity.scalar() +
+                    " is a contact quantity: give pair: [a, b] instead of body");
+    p.quantity = quantity.choice("body quantity", kBodyQuantities);
+    return p;
+  }
+  if (!pair->is_list() || pair->items().size() != 2)
+    pair->fail("expected a pair [body, body], got " + pair->shown());
+  p.pair_a = body_named(pair->items()[0]).name;
+  p.pair_b = body_named(pair->items()[1]).name;
+  std::vector<std::string> pairs;
+  bool found = false;
+  for (const ContactDef& c : s_.contacts) {
+    found = found || same_pair(c.a, c.b, p.pair_a, p.pair_b);
+    pairs.push_back("[" + c.a + ", " + c.b + "]");
+  }
+  if (!found)
+    pair->fail("[" + p.pair_a + ", " + p.pair_b + "] is not a contact pair (" +
+               (pairs.empty() ? "no contacts defined" : "contacts: " + yaml::join(pairs)) + ")");
+  if (contains(kBodyQuantities, quantity.scalar()))
+    quantity.fail(quantity.scalar() + " is a body quantity: give body: NAME instead of pair");
+  p.quantity = quantity.choice("contact quantity", kPairQuantities);
+  return p;
+}
+
+}  // namespace impact::scene_reader
