@@ -1,6 +1,13 @@
 # Unit tests, mirroring engine/: tests/engine/<folder>/test_<file>.cpp.
 impact_add_test(test_scene_loader scene/test_scene_loader.cpp impact_scene)
+impact_add_test(test_load_materials scene/test_load_materials.cpp impact_scene)
+impact_add_test(test_load_bodies scene/test_load_bodies.cpp impact_scene)
+impact_add_test(test_load_surfaces scene/test_load_surfaces.cpp impact_scene)
+impact_add_test(test_yaml_reader scene/test_yaml_reader.cpp impact_scene)
 impact_add_test(test_mesh_generators mesh/test_mesh_generators.cpp impact_mesh)
+impact_add_test(test_generate_grid mesh/test_generate_grid.cpp impact_mesh)
+impact_add_test(test_generate_ogrid mesh/test_generate_ogrid.cpp impact_mesh)
+impact_add_test(test_generate_sphere mesh/test_generate_sphere.cpp impact_mesh)
 impact_add_test(test_frame_writer output/test_frame_writer.cpp impact_frames VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 impact_add_test(test_elements elements/test_elements.cpp impact_engine)
 impact_add_test(test_stable_step elements/test_stable_step.cpp impact_engine)
