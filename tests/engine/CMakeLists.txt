@@ -18,10 +18,11 @@ impact_add_test(test_analytic_surface geometry/test_analytic_surface.cpp impact_
 impact_add_test(test_boundary_conditions step/test_boundary_conditions.cpp impact_engine)
 impact_add_test(test_contact_geometry contact/test_contact_geometry.cpp impact_engine)
 impact_add_test(test_mortar contact/test_mortar.cpp impact_engine)
-impact_add_test(test_mesh_readers mesh/test_mesh_readers.cpp impact_mesh
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
-target_compile_definitions(test_mesh_readers PRIVATE
-  IMPACT_MESH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mesh/data")
+foreach(t test_mesh_readers test_read_gmsh test_read_vtk)
+  impact_add_test(${t} mesh/${t}.cpp impact_mesh
+    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+  target_compile_definitions(${t} PRIVATE IMPACT_MESH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mesh/data")
+endforeach()
 # Frames read back by VTK's Python reader (python3-vtk9, Debian's /usr/bin/python3).
 add_test(NAME test_frames_python
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/test_frames_python.py
@@ -36,3 +37,7 @@ add_test(NAME test_frames_python_hex8_full
           $<TARGET_FILE:impact> ${PROJECT_SOURCE_DIR}/demos/bar/bar.yaml hex8_full 100 VTK_HEXAHEDRON)
 # The C++ API example of demos/ runs to completion.
 add_test(NAME test_api_example COMMAND api_example)
+# Includes point one way (engine/README.md): a folder includes only the
+# folders below it.
+add_test(NAME test_include_order
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_include_order.py ${PROJECT_SOURCE_DIR})
