@@ -391,7 +391,7 @@ void quad4_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coef
 
 }  // namespace
 
-ElementCheck compute_internal_forces(Model& m, double dt_prev) {
+ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace& ws) {
   const Coefficients q{m.def.bulk_viscosity.linear, m.def.bulk_viscosity.quadratic};
   const double thickness = m.def.thickness;
   ElementCheck out;
@@ -401,7 +401,8 @@ ElementCheck compute_internal_forces(Model& m, double dt_prev) {
     if (b.rigid) continue;  // a rigid body's mesh: no stress, no step (its corners stay 0)
     const int n = b.size();
     const int chunks = (n + kChunk - 1) / kChunk;
-    std::vector<ChunkResult> res(chunks);
+    std::vector<ChunkResult>& res = ws.chunks;
+    res.assign(chunks, ChunkResult{});  // keeps its capacity
     tbb::parallel_for(0, chunks, [&](int ci) {
       const int e0 = ci * kChunk, e1 = std::min(n, e0 + kChunk);
       switch (b.type) {

@@ -4,13 +4,38 @@
 // tri3 in simplex_kernels.cpp, hex8_full in hex8_full.cpp).
 #pragma once
 
+#include <limits>
+#include <vector>
+
 #include "model/model.hpp"
 #include "model/step_types.hpp"
 
 namespace impact {
 
+namespace kernel {
+// What one chunk of elements found: its smallest stable step and the first
+// inverted element, reduced serially in chunk order.
+struct ChunkResult {
+  double dt_min = std::numeric_limits<double>::infinity();
+  int dt_element = -1;
+  int inverted = -1;
+  double inverted_volume = 0;
+};
+}  // namespace kernel
+
+// The element pass's buffers, kept from step to step (the step allocates
+// nothing once running): one result per chunk of a batch.
+struct ElementWorkspace {
+  std::vector<kernel::ChunkResult> chunks;
+};
+
 // f_int (stress + bulk viscosity) and f_hg at x^n from v^{n-1/2}; element
 // stable steps. Parallel over elements, deterministic gather per node.
-ElementCheck compute_internal_forces(Model& m, double dt_prev);
+ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace& ws);
+// The same with a workspace of its own (tests, one-off evaluations).
+inline ElementCheck compute_internal_forces(Model& m, double dt_prev) {
+  ElementWorkspace ws;
+  return compute_internal_forces(m, dt_prev, ws);
+}
 
 }  // namespace impact

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "elements/hex8.hpp"
+#include "elements/compute_internal_forces.hpp"
 #include "model/model.hpp"
 
 namespace impact::kernel {
@@ -16,12 +17,6 @@ namespace impact::kernel {
 constexpr int kChunk = 128;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-struct ChunkResult {
-  double dt_min = std::numeric_limits<double>::infinity();
-  int dt_element = -1;
-  int inverted = -1;
-  double inverted_volume = 0;
-};
 
 struct Coefficients {
   double c_lin = 0, c_quad = 0;

@@ -13,13 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-// Von Mises and pressure of a Voigt stress.
 // VTK_HEXAHEDRON 12, VTK_QUAD 9, VTK_TETRA 10, VTK_TRIANGLE 5.
 int vtk_cell_type(ElementType t) {
   switch (t) {
@@ -41,6 +34,7 @@ unsigned field_bit(const char* name) {
   return 0;
 }
 
+// Von Mises stress of a Voigt stress.
 double von_mises(const Vec6& s) {
   const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
   return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
@@ -118,15 +112,28 @@ void OutputWriter::history_row(const StepView& sim) {
   const Model& m = sim.model();
   const StepTimes& st = sim.times();
   const Energies& e = sim.energies();
-  std::ostringstream row;
-  row << num(st.t) << "," << st.step << "," << num(st.dt_next) << "," << num(e.kinetic) << ","
-      << num(e.internal) << "," << num(e.hourglass) << "," << num(e.contact_work) << ","
-      << num(e.friction) << "," << num(e.external) << "," << num(e.error);
+  // Formatted into row_, which keeps its capacity: no allocation per row.
+  std::string& row = row_;
+  row.clear();
+  auto put = [&row](double v) {
+    char buf[32];
+    const int n = std::snprintf(buf, sizeof buf, "%.9g", v);
+    row += ',';
+    row.append(buf, static_cast<std::size_t>(n));
+  };
+  {
+    char buf[32];
+    const int n = std::snprintf(buf, sizeof buf, "%.9g,%ld", st.t, st.step);
+    row.append(buf, static_cast<std::size_t>(n));
+  }
+  for (double v : {st.dt_next, e.kinetic, e.internal, e.hourglass, e.contact_work, e.friction,
+                   e.external, e.error})
+    put(v);
   using Q = Probe::Quantity;
   for (const Probe& p : m.probes) {
     if (p.on_pair()) {
       const ContactPair& c = m.contacts[p.pair];
-      row << "," << num(p.quantity == Q::normal_force ? c.normal_force : c.tangential_force.norm());
+      put(p.quantity == Q::normal_force ? c.normal_force : c.tangential_force.norm());
       continue;
     }
     const int b = p.body;
@@ -140,9 +147,10 @@ void OutputWriter::history_row(const StepView& sim) {
       }
       lo.array() -= body.ball_radius;  // a rigid ball: its centre +- R
       hi.array() += body.ball_radius;
-      for (int k = 0; k < 3; ++k) row << "," << num(lo[k]) << "," << num(hi[k]);
+      for (int k = 0; k < 3; ++k) put(lo[k]), put(hi[k]);
     } else if (p.quantity == Q::energy) {
-      row << "," << num(e.body_kinetic[b]) << "," << num(e.body_internal[b]);
+      put(e.body_kinetic[b]);
+      put(e.body_internal[b]);
     } else {
       double mt = 0;
       Vec3 mx = Vec3::Zero(), mv = Vec3::Zero();
@@ -172,10 +180,11 @@ void OutputWriter::history_row(const StepView& sim) {
         }
         out = I.completeOrthogonalDecomposition().solve(L);
       }
-      for (int k = 0; k < 3; ++k) row << "," << num(out[k]);
+      for (int k = 0; k < 3; ++k) put(out[k]);
     }
   }
-  history_ << row.str() << "\n";
+  row += '\n';
+  history_.write(row.data(), static_cast<std::streamsize>(row.size()));
   history_.flush();
 }
 

@@ -52,7 +52,8 @@ class OutputWriter {
   double end_time_, interval_;
   long rows_ = 0;
   int frames_total_, frames_written_ = 0;
-  unsigned fields_ = 0;  // output.fields, one bit each (write_outputs.cpp)
+  unsigned fields_ = 0;
+  std::string row_;  // the history row being written (keeps its capacity)  // output.fields, one bit each (write_outputs.cpp)
   std::chrono::steady_clock::time_point start_, last_progress_;
   bool progress_shown_ = false;
 };

@@ -32,7 +32,7 @@ std::string fmt(double v) {
 
 Simulation::Simulation(Model model, RunOptions options)
     : model_(std::move(model)), options_(std::move(options)), body_search_(model_) {
-  check_ = compute_internal_forces(model_, 0.0);
+  check_ = compute_internal_forces(model_, 0.0, element_workspace_);
   forces_ready_ = true;
   // The stiffest spring over its node's mass; against another body's facet
   // also over the lightest master node (k (1/m_s + 1/m_m), REFERENCES.md
@@ -116,9 +116,11 @@ Vec3 Simulation::velocity_at_n(int i) const { return impact::velocity_at_n(model
 
 bool Simulation::check_stability(std::string& why) {
   const StepTimes& st = times_;
-  const std::string at = "t = " + fmt(st.t) + " s, step " + std::to_string(st.step) + ": ";
+  // The diagnostic's prefix, formed only when the run stops (the step
+  // allocates nothing while it runs).
+  auto at = [&] { return "t = " + fmt(st.t) + " s, step " + std::to_string(st.step) + ": "; };
   if (check_.inverted_batch >= 0) {
-    why = at + where_element(model_, check_.inverted_batch, check_.inverted_element) +
+    why = at() + where_element(model_, check_.inverted_batch, check_.inverted_element) +
           " inverted (volume " + fmt(check_.inverted_volume) + ")";
     return false;
   }
@@ -133,23 +135,23 @@ bool Simulation::check_stability(std::string& why) {
       [](int a, int b) { return std::min(a, b); });
   if (bad != std::numeric_limits<int>::max()) {
     const int b = model_.info.body[bad];
-    why = at + "node " + std::to_string(bad - model_.bodies[b].first_node) + " of body '" +
+    why = at() + "node " + std::to_string(bad - model_.bodies[b].first_node) + " of body '" +
           model_.bodies[b].name + "' has a non-finite " + (s.x[bad].allFinite() ? "velocity" : "position");
     return false;
   }
   // Infinite: no deformable element (rigid bodies only, the fixed step).
   if (std::isnan(check_.dt_min)) {
-    why = at + "the stable step is not finite (wave speed " + "non-finite)";
+    why = at() + "the stable step is not finite (wave speed " + "non-finite)";
     return false;
   }
   const auto& ts = model_.def.time_step;
   if (ts.fixed && !ts.allow_unstable && *ts.fixed > stable_step()) {
-    why = at + "the fixed step " + fmt(*ts.fixed) + " s exceeds the stable step " +
+    why = at() + "the fixed step " + fmt(*ts.fixed) + " s exceeds the stable step " +
           fmt(stable_step()) + " s of " + where_element(model_, check_.dt_batch, check_.dt_element);
     return false;
   }
   if (st.dt_next < 1e-4 * dt_initial_ && model_.def.end_time - st.t > st.dt_next * (1 + 1e-9)) {
-    why = at + "the stable step fell from " + fmt(dt_initial_) + " s to " + fmt(st.dt_next) +
+    why = at() + "the stable step fell from " + fmt(dt_initial_) + " s to " + fmt(st.dt_next) +
           " s (" + where_element(model_, check_.dt_batch, check_.dt_element) + ")";
     return false;
   }
@@ -160,7 +162,7 @@ bool Simulation::check_stability(std::string& why) {
   if (!std::isfinite(energies_.error) ||
       (st.step >= kEnergyGraceSteps && std::abs(energies_.error) > 0.1)) {
     const Energies& e = energies_;
-    why = at + "energy_error reached " + fmt(e.error) + " (kinetic " + fmt(e.kinetic) +
+    why = at() + "energy_error reached " + fmt(e.error) + " (kinetic " + fmt(e.kinetic) +
           ", internal " + fmt(e.internal) + ", hourglass " + fmt(e.hourglass) + ", E0 " +
           fmt(e.initial) + " J); the stable step is " + fmt(stable_step()) + " s (" +
           where_element(model_, check_.dt_batch, check_.dt_element) +
@@ -181,7 +183,7 @@ bool Simulation::step() {
     t0 = t1;
   };
 
-  if (!forces_ready_) check_ = compute_internal_forces(model_, st.dt_prev);
+  if (!forces_ready_) check_ = compute_internal_forces(model_, st.dt_prev, element_workspace_);
   forces_ready_ = false;
   lap(0);
   apply_loads(model_);

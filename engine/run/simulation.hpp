@@ -65,6 +65,7 @@ class Simulation {
   RunOptions options_;
   StepTimes times_;
   ElementCheck check_;
+  ElementWorkspace element_workspace_;
   Energies energies_;
   RunResult result_;
   std::vector<ContactPoint> contacts_;

@@ -41,3 +41,4 @@ add_test(NAME test_api_example COMMAND api_example)
 # folders below it.
 add_test(NAME test_include_order
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_include_order.py ${PROJECT_SOURCE_DIR})
+impact_add_test(test_allocations run/test_allocations.cpp impact_engine)
