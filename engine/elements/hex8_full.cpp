@@ -42,7 +42,7 @@ constexpr int kPoints = 8;
 // is exact for the one-point element (where grad N_I = B_I / V) and gives
 // 0.75 h on a cube, whose true single-element step at nu = 0 is h / c; the
 // factor 4/3 restores h there, so that a regular mesh keeps V / A_max. It is
-// a calibration, not a theorem: tests/engine/test_stable_step.cpp measures
+// a calibration, not a theorem: tests/engine/elements/test_stable_step.cpp measures
 // min(L_S, 4/3 L_f) against 2 / omega_max on distorted elements (at most the
 // cube's own ratio, as for the uniform-strain elements).
 constexpr double kFullScale = 4.0 / 3.0;
