@@ -1,3 +1,6 @@
+// Over 500 lines: one law (or family) per file, with the helpers its closed
+// forms, finite-difference and wave-speed checks share; the sections below
+// (one per property) are the unit of reading.
 // Tests of materials/: closed forms, small-strain limits, objectivity,
 // finite-difference checks of the stress against the strain energy and of
 // the wave-speed bound against the acoustic tensor, bad inputs.

@@ -1,3 +1,6 @@
+// Over 500 lines: one law (or family) per file, with the helpers its closed
+// forms, finite-difference and wave-speed checks share; the sections below
+// (one per property) are the unit of reading.
 // Tests of materials/plasticity: J2 with linear hardening and Johnson-Cook.
 // Closed forms in uniaxial stress (logarithmic strain, Kirchhoff stress),
 // unloading and reverse yield, rate and temperature dependence, objectivity

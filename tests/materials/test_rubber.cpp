@@ -1,3 +1,6 @@
+// Over 500 lines: one law (or family) per file, with the helpers its closed
+// forms, finite-difference and wave-speed checks share; the sections below
+// (one per property) are the unit of reading.
 // Tests of the rubber models (materials/rubber.hpp): Mooney-Rivlin and Ogden.
 // Closed forms in uniaxial stress (compressible, exact; and the classical
 // incompressible limits), stress against the energy by finite differences,
