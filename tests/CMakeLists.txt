@@ -1,12 +1,32 @@
-# Tests mirror the source tree. impact_add_test(NAME SOURCE LIBS...) makes one
-# GoogleTest executable and registers it with ctest.
+# Tests mirror the source tree. impact_add_test(NAME SOURCE LIBS... [FILTER F])
+# makes one GoogleTest executable and registers it with ctest; FILTER (a
+# --gtest_filter pattern) limits that entry to some of its cases, and
+# impact_add_test_cases(NAME EXECUTABLE FILTER) registers others as an entry
+# of their own, so that they can carry labels of their own (`long`).
 include(GoogleTest)
-function(impact_add_test name source)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main impact_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME ${name} COMMAND ${name})
+# A filtered entry fails when its pattern selects no case (a renamed test
+# would otherwise pass as "Running 0 tests").
+function(impact_register_gtest name executable filter)
+  if(filter)
+    add_test(NAME ${name} COMMAND ${executable} --gtest_filter=${filter})
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "Running 0 tests")
+  else()
+    add_test(NAME ${name} COMMAND ${executable})
+  endif()
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+function(impact_add_test name source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "FILTER" "")
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main
+                        impact_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  impact_register_gtest(${name} ${name} "${arg_FILTER}")
+endfunction()
+
+function(impact_add_test_cases name executable filter)
+  impact_register_gtest(${name} ${executable} "${filter}")
 endfunction()
 
 add_subdirectory(materials)

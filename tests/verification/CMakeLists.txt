@@ -4,8 +4,13 @@ impact_add_test(test_bar_impact test_bar_impact.cpp impact_engine)
 impact_add_test(test_coulomb test_coulomb.cpp impact_engine)
 impact_add_test(test_axisymmetric_bar test_axisymmetric_bar.cpp impact_engine)
 impact_add_test(test_body_contact test_body_contact.cpp impact_engine)
-impact_add_test(test_taylor_bar test_taylor_bar.cpp impact_engine)
+# The fully integrated 3D Taylor bar (hex8_full, ~7 core-minutes) is an entry
+# of its own, labelled `long` as well (below): `ctest -LE long` is the
+# developer loop, CI runs everything.
+impact_add_test(test_taylor_bar test_taylor_bar.cpp impact_engine
+  FILTER -TaylorBar.ThreeDFullyIntegrated)
 target_compile_definitions(test_taylor_bar PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impact_add_test_cases(test_taylor_bar_full test_taylor_bar TaylorBar.ThreeDFullyIntegrated)
 
 impact_add_test(test_penalty test_penalty.cpp impact_engine)
 target_compile_definitions(test_penalty PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,3 +26,4 @@ target_compile_definitions(test_shock PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURC
 # runs the unit tests (ctest -LE verification).
 get_property(verification_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${verification_tests} PROPERTIES LABELS verification)
+set_tests_properties(test_taylor_bar_full PROPERTIES LABELS "verification;long")
