@@ -24,6 +24,7 @@ find_package(TBB REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
 find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)         # CLI11::CLI11 (2.1), the command line
 
 add_subdirectory(materials)
 add_subdirectory(broadphase)

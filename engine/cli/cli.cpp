@@ -3,6 +3,8 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <CLI/CLI.hpp>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,101 +14,173 @@
 #include <sstream>
 
 #include "plot_script.hpp"
-#include "scene/scene_loader.hpp"
 #include "run/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "setup/build_model.hpp"
 
 namespace impact {
 namespace {
 
+// Printed after a usage error (the synopsis of SCENE.md "Command line");
+// `--help` prints the full description that CLI11 formats from the options.
 const char* kUsage =
     "usage:\n"
     "  impact run SCENE.yaml [--out DIR] [--threads N] [--set KEY=VALUE ...] [--quiet] [--plot]\n"
-    "  impact check SCENE.yaml [--set KEY=VALUE ...]\n"
+    "  impact check SCENE.yaml [--threads N] [--set KEY=VALUE ...]\n"
+    "  impact study STUDY.yaml [--out DIR]   (not implemented yet)\n"
     "  impact --help | impact run --help\n";
 
-const char* kRunHelp =
-    "impact run SCENE.yaml [options]\n"
-    "  Runs the scene to its end_time and writes, under output.dir (or --out):\n"
-    "  frames/NAME_NNNNNN.vtu and NAME.pvd per body, history.csv, summary.json.\n"
-    "options:\n"
-    "  --out DIR         write the outputs to DIR instead of the scene's output.dir\n"
-    "  --threads N       use N worker threads (default: all cores); results are\n"
-    "                    bitwise identical for any N\n"
-    "  --set KEY=VALUE   override a scalar of the scene by its dotted path, e.g.\n"
-    "                    --set time_step.cfl=0.5 --set bodies.0.mesh.cells.axial=120\n"
-    "  --quiet           no progress line and no profile on stderr\n"
-    "  --plot            draw DIR/history.png (energies and energy error against time)\n"
-    "                    with Debian's /usr/bin/python3 and matplotlib\n"
-    "exit status: 0 completed, 2 bad input (nothing written), 3 unstable run\n";
+const char* kExitStatus =
+    "exit status: 0 completed, 2 bad input or usage (nothing written), 3 unstable run,\n"
+    "4 an output cannot be written";
 
-const char* kCheckHelp =
-    "impact check SCENE.yaml [--set KEY=VALUE ...]\n"
-    "  Validates the scene and describes the model (bodies, elements, nodes,\n"
-    "  materials, contacts, the stable step, the number of steps); runs nothing.\n";
+// A command line that cli_main refuses with exit status 2 and the usage.
+struct UsageError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 struct Args {
   std::string command, scene, out;
   int threads = 0;
-  bool quiet = false, help = false, plot = false;
+  bool quiet = false, plot = false;
   std::vector<std::string> sets;
+  std::string help;  // not empty: print it and exit 0 (--help anywhere)
 };
 
-// Throws std::invalid_argument with a usage message.
-Args parse(const std::vector<std::string>& a) {
-  Args r;
-  std::size_t i = 0;
-  if (a.empty()) throw std::invalid_argument("no command given");
-  if (a[0] == "--help" || a[0] == "-h") {
-    r.help = true;
-    return r;
-  }
-  r.command = a[i++];
-  if (r.command != "run" && r.command != "check" && r.command != "study")
-    throw std::invalid_argument("unknown command '" + r.command + "'");
-  auto value = [&](const std::string& opt) -> std::string {
-    if (i >= a.size()) throw std::invalid_argument(opt + " needs a value");
-    return a[i++];
+// --threads: a whole number >= 1, checked on the text before CLI11 converts
+// it, so that the message says what was expected and what it got.
+CLI::Validator whole_number_at_least_one() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        int n = 0;
+        const char* end = v.data() + v.size();
+        const auto [ptr, ec] = std::from_chars(v.data(), end, n);
+        if (ec != std::errc() || ptr != end || n < 1)
+          return "expected a whole number >= 1, got '" + v + "'";
+        return {};
+      },
+      "");
+}
+
+// --set: KEY=VALUE with a KEY (the loader checks the path and the value).
+CLI::Validator key_equals_value() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        if (v.find('=') == std::string::npos || v.front() == '=')
+          return "expected KEY=VALUE, got '" + v + "'";
+        return {};
+      },
+      "");
+}
+
+// Throws UsageError with the message cli_main prints before the usage.
+// Options given twice take the last value, as before CLI11 (a script may
+// append --threads 1 to a command line that has one).
+Args parse(const std::vector<std::string>& argv) {
+  Args a;
+  CLI::App app("impact: an explicit finite-element impact engine.", "impact");
+  // Left-over arguments are collected, not thrown: the messages below name
+  // the argument ("unknown option '--bogus'"), which ExtrasError does not
+  // carry apart from its text.
+  app.allow_extras();
+  app.require_subcommand(0, 1);
+  app.footer(kExitStatus);
+  // CLI11 2.1 does not wrap: the descriptions below break their own lines
+  // (a "\n" in a description continues in the description column).
+  app.get_formatter()->column_width(24);
+  app.get_formatter()->label("REQUIRED", "(required)");
+
+  auto* run = app.add_subcommand(
+      "run",
+      "Runs the scene to its end_time and writes, under output.dir (or --out):\n"
+      "frames/NAME_NNNNNN.vtu and NAME.pvd per body, history.csv, summary.json.");
+  auto* check =
+      app.add_subcommand("check",
+                         "Validates the scene and describes the model (bodies, elements, nodes,\n"
+                         "materials, contacts, the stable step, the number of steps, memory, an\n"
+                         "estimate of the wall time); runs nothing, writes nothing.");
+  auto* study = app.add_subcommand(
+      "study", "A sweep over a scene: CSV of results and PNG charts (not implemented yet).");
+
+  auto scene = [&](CLI::App* c, const char* name, const char* what) {
+    c->add_option(name, a.scene, what)->type_name("")->required();
   };
-  for (; i < a.size();) {
-    const std::string s = a[i++];
-    if (s == "--help" || s == "-h") {
-      r.help = true;
-    } else if (s == "--out") {
-      r.out = value(s);
-    } else if (s.rfind("--out=", 0) == 0) {
-      r.out = s.substr(6);
-    } else if (s == "--threads" || s.rfind("--threads=", 0) == 0) {
-      const std::string v = s == "--threads" ? value(s) : s.substr(10);
-      std::size_t used = 0;
-      int n = 0;
-      try {
-        n = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || n < 1)
-        throw std::invalid_argument("--threads: expected a whole number >= 1, got '" + v + "'");
-      r.threads = n;
-    } else if (s == "--set" || s.rfind("--set=", 0) == 0) {
-      const std::string v = s == "--set" ? value(s) : s.substr(6);
-      if (v.find('=') == std::string::npos || v.front() == '=')
-        throw std::invalid_argument("--set: expected KEY=VALUE, got '" + v + "'");
-      r.sets.push_back(v);
-    } else if (s == "--plot") {
-      r.plot = true;
-    } else if (s == "--quiet" || s == "-q") {
-      r.quiet = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw std::invalid_argument("unknown option '" + s + "'");
-    } else if (r.scene.empty()) {
-      r.scene = s;
-    } else {
-      throw std::invalid_argument("unexpected argument '" + s + "'");
+  auto threads = [&](CLI::App* c, const char* what) {
+    c->add_option("--threads", a.threads, what)
+        ->type_name("N")
+        ->check(whole_number_at_least_one())
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  };
+  auto sets = [&](CLI::App* c) {
+    // One KEY=VALUE per --set (no greedy list: `--set a=1 SCENE` keeps SCENE).
+    c->add_option("--set", a.sets,
+                  "override a scalar of the scene by its dotted path, e.g.\n"
+                  "--set time_step.cfl=0.5 --set bodies.0.mesh.cells.axial=120")
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false)
+        ->check(key_equals_value());
+  };
+  auto out = [&](CLI::App* c, const char* what) {
+    c->add_option("--out", a.out, what)
+        ->type_name("DIR")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  };
+
+  scene(run, "SCENE", "the scene file (YAML, SCENE.md)");
+  out(run, "write the outputs to DIR instead of the scene's output.dir");
+  threads(run,
+          "use N worker threads (default: all cores); results are\n"
+          "bitwise identical for any N");
+  sets(run);
+  run->add_flag("-q,--quiet", a.quiet, "no progress line and no profile on stderr");
+  run->add_flag("--plot", a.plot,
+                "draw DIR/history.png (energies and energy error against\n"
+                "time) with Debian's /usr/bin/python3 and matplotlib");
+  run->footer(kExitStatus);
+
+  scene(check, "SCENE", "the scene file (YAML, SCENE.md)");
+  threads(check, "use N worker threads for the calibration steps\n(default: all cores)");
+  sets(check);
+  check->footer("exit status: 0 valid, 2 bad input or usage");
+
+  scene(study, "STUDY", "the study file (YAML, SCENE.md \"Studies\")");
+  out(study, "write the study to DIR instead of out/<study name>");
+  study->footer("exit status: 2 (not implemented yet)");
+
+  for (CLI::App* c : {run, check, study}) c->allow_extras();
+
+  // CLI11 takes the arguments in reverse order (it parses from the back).
+  std::vector<std::string> args(argv.rbegin(), argv.rend());
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    // `impact --help`: every command with its options; `impact run --help`:
+    // that command's.
+    a.help = app.get_subcommands().empty() ? app.help("", CLI::AppFormatMode::All) : app.help();
+    if (a.help.back() != '\n') a.help += '\n';
+    return a;
+  } catch (const CLI::RequiredError& e) {
+    // The only required argument is the file of the command chosen.
+    const auto chosen = app.get_subcommands();
+    if (chosen.size() == 1 && a.scene.empty()) {
+      const std::string name = chosen.front()->get_name();
+      throw UsageError(name + ": no " + (name == "study" ? "study" : "scene") + " file given");
     }
+    throw UsageError(e.what());
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
   }
-  if (!r.help && r.scene.empty()) throw std::invalid_argument(r.command + ": no scene file given");
-  return r;
+  const auto chosen = app.get_subcommands();
+  const std::vector<std::string> extra = app.remaining(true);
+  if (!extra.empty()) {
+    const std::string& x = extra.front();
+    if (x.size() > 1 && x[0] == '-') throw UsageError("unknown option '" + x + "'");
+    if (chosen.empty()) throw UsageError("unknown command '" + x + "'");
+    throw UsageError("unexpected argument '" + x + "'");
+  }
+  if (chosen.empty()) throw UsageError("no command given (run, check or study)");
+  a.command = chosen.front()->get_name();
+  return a;
 }
 
 std::string fmt(double v, int prec = 4) {
@@ -257,13 +331,12 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
   Args a;
   try {
     a = parse(argv);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     err << "impact: " << e.what() << "\n" << kUsage;
     return 2;
   }
-  if (a.help) {
-    out << (a.command == "run" ? kRunHelp : a.command == "check" ? kCheckHelp : kUsage);
-    if (a.command.empty()) out << "\n" << kRunHelp << "\n" << kCheckHelp;
+  if (!a.help.empty()) {
+    out << a.help;
     return 0;
   }
   if (a.command == "study") {

@@ -7,8 +7,9 @@
 
 namespace impact {
 
-// Parses `args` (without the program name) and runs the command. Returns the
-// exit status: 0 completed, 2 bad input or usage, 3 unstable run.
+// Parses `args` (without the program name, with CLI11) and runs the command.
+// Returns the exit status: 0 completed, 2 bad input or usage (the message on
+// `err`, nothing written), 3 unstable run, 4 an output cannot be written.
 int cli_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace impact

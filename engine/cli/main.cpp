@@ -1,6 +1,7 @@
 // The impact command line (SCENE.md "Command line"): a thin main over the
 // engine library. Exit status: 0 completed, 2 bad input (nothing written),
-// 3 unstable (diagnostic on stderr and in summary.json).
+// 3 unstable (diagnostic on stderr and in summary.json), 4 an output cannot
+// be written.
 #include <iostream>
 #include <string>
 #include <vector>
