@@ -25,6 +25,7 @@ find_package(fcl 0.7 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)         # CLI11::CLI11 (2.1), the command line
+find_package(nlohmann_json 3 REQUIRED)      # nlohmann_json::nlohmann_json (3.11), summary.json
 
 add_subdirectory(materials)
 add_subdirectory(broadphase)

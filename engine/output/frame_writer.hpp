@@ -71,15 +71,6 @@ class PvdCollection {
   std::vector<PvdEntry> entries_;
 };
 
-// The contents of a JSON string literal (no surrounding quotes): escapes
-// `"`, `\` and control characters (\n, \t, ... and \u00XX); other bytes,
-// UTF-8 included, pass through unchanged.
-std::string json_escape(const std::string& text);
-
-// A JSON number: the shortest decimal that round-trips exactly, or `null`
-// when `value` is not finite (JSON has no nan/inf).
-std::string json_number(double value);
-
 // Writes `content` to `path + ".tmp"`, then renames it onto `path` (atomic on
 // POSIX: readers see the old file or the new one, never a part). Throws
 // std::runtime_error naming the path on failure, leaving no .tmp behind.

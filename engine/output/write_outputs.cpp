@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace impact {
@@ -283,37 +284,51 @@ void OutputWriter::finish_progress() {
 }
 
 void OutputWriter::summary(const Model& m, const RunResult& r) {
+  atomic_write_text((fs::path(dir_) / "summary.json").string(), summary_json(m, r));
+}
+
+std::string summary_json(const Model& m, const RunResult& r) {
   const long elements = m.element_count();
-  const double us = elements > 0 && r.steps > 0 ? r.wall_seconds * 1e6 / (double(elements) * r.steps) : 0;
-  std::ostringstream j;
-  j << "{\n";
-  j << "  \"title\": \"" << json_escape(m.def.title) << "\",\n";
-  j << "  \"status\": \"" << r.status << "\",\n";
-  if (!r.diagnostic.empty()) j << "  \"diagnostic\": \"" << json_escape(r.diagnostic) << "\",\n";
-  j << "  \"steps\": " << r.steps << ",\n";
-  j << "  \"final_time\": " << json_number(r.final_time) << ",\n";
-  j << "  \"wall_seconds\": " << json_number(r.wall_seconds) << ",\n";
-  j << "  \"elements\": " << elements << ",\n";
-  j << "  \"nodes\": " << m.state.size() << ",\n";
-  j << "  \"threads\": " << r.threads << ",\n";
-  j << "  \"us_per_element_cycle\": " << json_number(us) << ",\n";
-  j << "  \"energy_error\": " << json_number(r.energies.error) << ",\n";
-  j << "  \"max_abs_energy_error\": " << json_number(r.energies.max_abs_error) << ",\n";
-  j << "  \"dt_min\": " << json_number(r.dt_min) << ",\n";
-  j << "  \"dt_max\": " << json_number(r.dt_max) << ",\n";
-  j << "  \"contact_max_sweeps\": " << r.contact_max_sweeps << ",\n";
-  j << "  \"contact_unconverged_steps\": " << r.contact_unconverged_steps << ",\n";
-  j << "  \"energies\": {\"kinetic\": " << json_number(r.energies.kinetic)
-    << ", \"internal\": " << json_number(r.energies.internal)
-    << ", \"hourglass\": " << json_number(r.energies.hourglass)
-    << ", \"contact_work\": " << json_number(r.energies.contact_work)
-    << ", \"friction_dissipation\": " << json_number(r.energies.friction)
-    << ", \"external_work\": " << json_number(r.energies.external) << "},\n";
-  j << "  \"profile\": {";
+  const double us =
+      elements > 0 && r.steps > 0 ? r.wall_seconds * 1e6 / (double(elements) * r.steps) : 0;
+  // ordered_json keeps the keys in the order written (SCENE.md "Outputs").
+  // Doubles are written as a text that reads back to the same double
+  // (nlohmann's Grisu2: the shortest such text nearly always, now and then
+  // one digit more; "2.0" for a whole number, an exponent below 1e-4 and
+  // from 1e15); NaN and infinities, which JSON has no text for, as null.
+  nlohmann::ordered_json j;
+  j["title"] = m.def.title;
+  j["status"] = r.status;
+  if (!r.diagnostic.empty()) j["diagnostic"] = r.diagnostic;
+  j["steps"] = r.steps;
+  j["final_time"] = r.final_time;
+  j["wall_seconds"] = r.wall_seconds;
+  j["elements"] = elements;
+  j["nodes"] = m.state.size();
+  j["threads"] = r.threads;
+  j["us_per_element_cycle"] = us;
+  j["energy_error"] = r.energies.error;
+  j["max_abs_energy_error"] = r.energies.max_abs_error;
+  j["dt_min"] = r.dt_min;
+  j["dt_max"] = r.dt_max;
+  j["contact_max_sweeps"] = r.contact_max_sweeps;
+  j["contact_unconverged_steps"] = r.contact_unconverged_steps;
+  nlohmann::ordered_json energies;
+  energies["kinetic"] = r.energies.kinetic;
+  energies["internal"] = r.energies.internal;
+  energies["hourglass"] = r.energies.hourglass;
+  energies["contact_work"] = r.energies.contact_work;
+  energies["friction_dissipation"] = r.energies.friction;
+  energies["external_work"] = r.energies.external;
+  j["energies"] = std::move(energies);
+  nlohmann::ordered_json profile = nlohmann::ordered_json::object();
   for (int k = 0; k < StepProfile::kStages; ++k)
-    j << (k ? ", " : "") << "\"" << StepProfile::kNames[k] << "\": " << json_number(r.profile.seconds[k]);
-  j << "}\n}\n";
-  atomic_write_text((fs::path(dir_) / "summary.json").string(), j.str());
+    profile[StepProfile::kNames[k]] = r.profile.seconds[k];
+  j["profile"] = std::move(profile);
+  // Strings must be UTF-8 in JSON: a title or diagnostic that is not (a
+  // Latin-1 scene file) has its invalid bytes written as U+FFFD rather than
+  // failing the run's last write; valid UTF-8 passes through unescaped.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace impact

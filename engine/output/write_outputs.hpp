@@ -60,4 +60,8 @@ class OutputWriter {
 // The history header columns of a model (SCENE.md "Outputs").
 std::vector<std::string> history_columns(const Model& m);
 
+// The text of summary.json for a run of `m` (SCENE.md "Outputs"): the keys in
+// a fixed order, two-space indented, ending with a newline.
+std::string summary_json(const Model& m, const RunResult& r);
+
 }  // namespace impact

@@ -382,26 +382,6 @@ TEST_F(FrameWriterTest, EmptyPvdIsValid) {
   EXPECT_EQ(parser->GetRootElement()->GetNestedElement(0)->GetNumberOfNestedElements(), 0);
 }
 
-TEST(JsonEscape, EscapesQuotesBackslashesAndControls) {
-  EXPECT_EQ(impact::json_escape(""), "");
-  EXPECT_EQ(impact::json_escape("Taylor bar, bilinear copper"), "Taylor bar, bilinear copper");
-  EXPECT_EQ(impact::json_escape("a\"b\\c/d"), "a\\\"b\\\\c/d");
-  EXPECT_EQ(impact::json_escape("l1\nl2\r\t\b\f"), "l1\\nl2\\r\\t\\b\\f");
-  EXPECT_EQ(impact::json_escape(std::string("x\x01y\x1f", 4) + std::string(1, '\0')),
-            "x\\u0001y\\u001f\\u0000");
-  EXPECT_EQ(impact::json_escape("\xc3\xa9t\xc3\xa9 \xe2\x86\x92"), "\xc3\xa9t\xc3\xa9 \xe2\x86\x92");
-  EXPECT_EQ(impact::json_escape("\x7f"), "\x7f");
-}
-
-TEST(JsonNumber, ShortestRoundTripOrNull) {
-  EXPECT_EQ(impact::json_number(0.1), "0.1");
-  EXPECT_EQ(impact::json_number(2.0), "2");
-  EXPECT_EQ(impact::json_number(1e-7), "1e-07");
-  EXPECT_EQ(std::strtod(impact::json_number(1.0 / 3.0).c_str(), nullptr), 1.0 / 3.0);
-  EXPECT_EQ(impact::json_number(std::nan("")), "null");
-  EXPECT_EQ(impact::json_number(-std::numeric_limits<double>::infinity()), "null");
-}
-
 TEST_F(FrameWriterTest, AtomicWriteText) {
   const std::string path = file("summary.json");
   impact::atomic_write_text(path, "{\"status\": \"running\"}\n");
