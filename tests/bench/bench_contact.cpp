@@ -1,20 +1,35 @@
-// Benchmark (prints figures, asserts nothing): the cost of contact per step
-// against the element loop, detection and solve apart, on the default demo's
-// cylinder impact (analytic plane) and on a block sliding on a block with
-// about 10k contact nodes (FCL candidates, two-pass, Gauss-Seidel), 1 and 2
-// threads. Run:  ./build/release/tests/bench/bench_contact [steps]
-// Each case first runs until contact is established, then times `steps`
-// steps (default 50); per-step milliseconds from the run's StepProfile.
+// Benchmark (Google Benchmark; prints figures, asserts nothing): the cost of
+// contact per step against the element loop, detection and solve apart, on
+// the default demo's cylinder impact (analytic plane) and on a block sliding
+// on a block with about 10k contact nodes (FCL candidates, two-pass,
+// Gauss-Seidel), 1 and 2 threads. Run:
+//   ./build/release/tests/bench/bench_contact
+//   ./build/release/tests/bench/bench_contact --benchmark_filter=block --benchmark_min_time=0.1
+// (Google Benchmark 1.7: --benchmark_min_time is in seconds, without a unit.)
+//
+// Each run first steps until contact is established (60 steps for the
+// cylinder, which reaches the plane after about 15; 5 for the blocks, which
+// start in contact), then one iteration is one step, as many as
+// --benchmark_min_time asks for (default 0.5 s). Time is wall-clock.
+// Columns:
+//   Time          wall time per step
+//   contact_pct   detection + solve, in % of the step (the StepProfile's stages)
+//   contacts      the most contacts active in one timed step
+//   sweeps        the most Gauss-Seidel sweeps in one timed step
+//   label         ms per step of the element loop, detection, solve and all stages
+#include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <stdexcept>
 #include <string>
 
-#include "scene/scene_loader.hpp"
 #include "run/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "setup/build_model.hpp"
 
 namespace {
@@ -45,43 +60,86 @@ boundary_conditions:
 output: {frames: 0}
 )";
 
-void measure(const std::string& name, const std::string& scene, int warm, int steps) {
-  for (int threads : {1, 2}) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    Simulation sim(build_model(load_scene(scene)), RunOptions{"", true, false, threads});
-    for (int k = 0; k < warm; ++k) sim.step();
-    const StepProfile before = sim.result().profile;
-    int active = 0, sweeps = 0;
-    for (int k = 0; k < steps; ++k) {
-      sim.step();
-      active = std::max(active, sim.contact_stats().active);
-      sweeps = std::max(sweeps, sim.contact_stats().sweeps);
+// The blocks' scene file, written once into the temporary directory.
+std::string blocks_scene() {
+  static const std::string path = [] {
+    const auto dir = std::filesystem::temp_directory_path() / "impact_bench";
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "blocks.yaml";
+    std::ofstream out(file);
+    out << kBlocks;
+    out.close();
+    if (!out) throw std::runtime_error("bench_contact: cannot write " + file.string());
+    return file.string();
+  }();
+  return path;
+}
+
+// Google Benchmark calls a benchmark several times while it sizes the
+// iteration count: each scene is loaded and built once, then copied.
+const Model& cached_model(const std::string& scene) {
+  static std::map<std::string, Model> models;
+  auto it = models.find(scene);
+  if (it == models.end()) it = models.emplace(scene, build_model(load_scene(scene))).first;
+  return it->second;
+}
+
+void contact_steps(benchmark::State& state, const std::string& scene, int warm) {
+  const int threads = static_cast<int>(state.range(0));
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  Simulation sim(cached_model(scene), RunOptions{"", true, false, threads});
+  for (int k = 0; k < warm; ++k) sim.step();
+  const StepProfile before = sim.result().profile;
+  int active = 0, sweeps = 0;
+  for (auto _ : state) {
+    if (!sim.step()) {
+      state.SkipWithError(
+          "the run stopped (unstable or at end_time): use a shorter --benchmark_min_time");
+      break;
     }
-    const auto& a = before.seconds;
-    const auto& b = sim.result().profile.seconds;
-    auto ms = [&](int stage) { return (b[stage] - a[stage]) * 1e3 / steps; };
-    double total = 0;
-    for (int s = 0; s < StepProfile::kStages; ++s) total += (b[s] - a[s]) * 1e3 / steps;
-    std::printf("%-14s %7d %9d %3d   %8.3f %8.3f %8.3f %8.3f   %5.1f%%  %6d\n", name.c_str(),
-                sim.model().element_count(), active, threads, ms(0), ms(3), ms(4), total,
-                100 * (ms(3) + ms(4)) / total, sweeps);
-    std::fflush(stdout);
+    active = std::max(active, sim.contact_stats().active);
+    sweeps = std::max(sweeps, sim.contact_stats().sweeps);
   }
+  if (state.error_occurred()) return;
+
+  const auto& a = before.seconds;
+  const auto& b = sim.result().profile.seconds;
+  const double steps = static_cast<double>(state.iterations());
+  auto ms = [&](int stage) { return (b[stage] - a[stage]) * 1e3 / steps; };
+  double total = 0;
+  for (int s = 0; s < StepProfile::kStages; ++s) total += ms(s);
+  // Stages 0, 3 and 4 of StepProfile::kNames.
+  const double elem = ms(0), detect = ms(3), solve = ms(4);
+  state.counters["contact_pct"] = total > 0 ? 100 * (detect + solve) / total : 0.0;
+  state.counters["contacts"] = active;
+  state.counters["sweeps"] = sweeps;
+  state.counters["elements"] = sim.model().element_count();
+  char label[96];
+  std::snprintf(label, sizeof label, "ms/step: elem %.3f detect %.3f solve %.3f step %.3f", elem,
+                detect, solve, total);
+  state.SetLabel(label);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 50;
-  const auto dir = std::filesystem::temp_directory_path() / "impact_bench";
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "blocks.yaml") << kBlocks;
-  std::printf("%-14s %7s %9s %3s   %8s %8s %8s %8s   %6s  %6s\n", "scene", "elems", "contacts",
-              "thr", "elem ms", "detect", "solve", "step ms", "contact", "sweeps");
 #ifdef IMPACT_SOURCE_DIR
   // The default demo: the cylinder reaches the plane after ~1 us (~15 steps).
-  measure("cylinder", std::string(IMPACT_SOURCE_DIR) + "/demos/cylinder_oblique.yaml", 60, steps);
+  benchmark::RegisterBenchmark("cylinder", contact_steps,
+                               std::string(IMPACT_SOURCE_DIR) + "/demos/cylinder_oblique.yaml", 60)
+      ->ArgName("threads")
+      ->DenseRange(1, 2)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
 #endif
-  measure("block-on-block", (dir / "blocks.yaml").string(), 5, steps);
+  benchmark::RegisterBenchmark("block-on-block", contact_steps, blocks_scene(), 5)
+      ->ArgName("threads")
+      ->DenseRange(1, 2)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
   return 0;
 }

@@ -1,16 +1,30 @@
-// Benchmark (prints figures, asserts nothing): time per element-cycle of the
-// explicit step on an elastic hex8 block, ~10k and ~100k elements, 1 and 2
-// threads, and the share of each stage of the step. Run:
-//   ./build/release/tests/bench/bench_step [steps]
-// Each configuration is warmed up for 5 steps, then timed over `steps`
-// steps (default 100); figures are the best of 3 repetitions, and the ratio
-// column compares with 1 thread measured in the same run.
+// Benchmark (Google Benchmark; prints figures, asserts nothing): the wall
+// time per element-cycle of the explicit step on an elastic and a
+// neo-Hookean hex8 block against a plane, ~10k (n = 22) and ~100k (n = 46)
+// elements, 1 and 2 threads, and the share of each stage of the step. Run:
+//   ./build/release/tests/bench/bench_step
+//   ./build/release/tests/bench/bench_step --benchmark_repetitions=3
+//       (best of 3, as the driver before Google Benchmark: the _min rows of Time and elem_cycle)
+//   ./build/release/tests/bench/bench_step --benchmark_filter=elastic --benchmark_min_time=0.1
+// (Google Benchmark 1.7: --benchmark_min_time is in seconds, without a unit.)
+//
+// Each run builds the block once (cached), warms it up for 5 steps, then one
+// iteration is one step, as many as --benchmark_min_time asks for (default
+// 0.5 s). Time is wall-clock (TBB workers do the work). Columns:
+//   Time         wall time per step
+//   elem_cycle   wall time per element-cycle (a rate, inverted: 613ns = 0.613 us)
+//   speedup      1-thread time / this time, for the same material and size
+//                (the 1-thread run just before; absent when it was filtered out)
+//   label        the share of each stage of the step (StepProfile), in %
+#include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "run/simulation.hpp"
 #include "setup/build_model.hpp"
@@ -22,7 +36,7 @@ using namespace impact;
 SceneDef block(int n, const std::string& model) {
   SceneDef s;
   s.file = "bench";
-  s.end_time = 1.0;  // never reached: the driver counts steps
+  s.end_time = 1.0;  // never reached: the benchmark counts steps
   MaterialDef m;
   m.name = "al";
   m.model = model;
@@ -56,52 +70,94 @@ SceneDef block(int n, const std::string& model) {
   return s;
 }
 
-struct Figure {
-  double us_per_element_cycle = 1e30;
-  StepProfile profile;
-};
+// Google Benchmark calls a benchmark several times while it sizes the
+// iteration count: the model is built once per (material, n) and copied.
+const Model& cached_model(const std::string& material, int n) {
+  static std::map<std::pair<std::string, int>, Model> models;
+  auto it = models.find({material, n});
+  if (it == models.end())
+    it = models.emplace(std::pair{material, n}, build_model(block(n, material))).first;
+  return it->second;
+}
 
-Figure measure(int n, int threads, int steps, const std::string& model) {
+// The last 1-thread seconds per element-cycle, per (material, n): the run
+// that Google Benchmark reports is the last of the calls that size the
+// iteration count (and, with repetitions, the last repetition).
+std::map<std::pair<std::string, int>, double>& one_thread_last() {
+  static std::map<std::pair<std::string, int>, double> last;
+  return last;
+}
+
+void step_block(benchmark::State& state, const std::string& material) {
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  Figure best;
-  for (int rep = 0; rep < 3; ++rep) {
-    Simulation sim(build_model(block(n, model)), RunOptions{"", true, false, threads});
-    for (int k = 0; k < 5; ++k) sim.step();
-    const StepProfile before = sim.result().profile;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < steps; ++k) sim.step();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double us = wall * 1e6 / (double(sim.model().element_count()) * steps);
-    if (us < best.us_per_element_cycle) {
-      best.us_per_element_cycle = us;
-      for (int s = 0; s < StepProfile::kStages; ++s)
-        best.profile.seconds[s] = sim.result().profile.seconds[s] - before.seconds[s];
+  Simulation sim(cached_model(material, n), RunOptions{"", true, false, threads});
+  for (int k = 0; k < 5; ++k) sim.step();
+  const StepProfile before = sim.result().profile;
+  const double elements = sim.model().element_count();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    if (!sim.step()) {
+      state.SkipWithError(
+          "the run stopped (unstable or at end_time): use a shorter --benchmark_min_time");
+      break;
     }
   }
-  return best;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (state.error_occurred()) return;
+
+  const double cycles = elements * static_cast<double>(state.iterations());
+  state.counters["elem_cycle"] =
+      benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["elements"] = elements;
+  const double per_cycle = wall / cycles;
+  auto& one = one_thread_last();
+  const auto key = std::pair{material, n};
+  if (threads == 1) one[key] = per_cycle;
+  if (one.count(key)) state.counters["speedup"] = one[key] / per_cycle;
+
+  double share[StepProfile::kStages], total = 0;
+  for (int s = 0; s < StepProfile::kStages; ++s) {
+    share[s] = sim.result().profile.seconds[s] - before.seconds[s];
+    total += share[s];
+  }
+  // Short names of StepProfile::kNames, in its order.
+  static_assert(StepProfile::kStages == 8, "one short name per stage of StepProfile::kNames");
+  static const char* const kShort[StepProfile::kStages] = {
+      "forces", "loads", "predict", "detect", "solve", "energy", "output", "advance"};
+  std::string label;
+  for (int s = 0; s < StepProfile::kStages; ++s) {
+    char part[40];
+    std::snprintf(part, sizeof part, "%s%s %.1f%%", s ? " " : "", kShort[s],
+                  total > 0 ? 100 * share[s] / total : 0.0);
+    label += part;
+  }
+  state.SetLabel(label);
 }
+
+// The best of the repetitions (--benchmark_repetitions), as the driver
+// before Google Benchmark printed.
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 100;
-  std::printf("%-12s %9s %8s %14s %7s   stage shares (%%): forces loads predict detect solve energy output advance\n",
-              "material", "elements", "threads", "us/elem-cycle", "ratio");
-  for (const std::string model : {"elastic", "neo_hookean"}) {
-    for (int n : {22, 46}) {
-      double one = 0;
-      for (int threads : {1, 2}) {
-        const Figure f = measure(n, threads, steps, model);
-        if (threads == 1) one = f.us_per_element_cycle;
-        double total = 0;
-        for (double s : f.profile.seconds) total += s;
-        std::printf("%-12s %9d %8d %14.4f %7.2f  ", model.c_str(), n * n * n, threads,
-                    f.us_per_element_cycle, one / f.us_per_element_cycle);
-        for (double s : f.profile.seconds) std::printf(" %5.1f", 100 * s / total);
-        std::printf("\n");
-        std::fflush(stdout);
-      }
-    }
+  for (const char* material : {"elastic", "neo_hookean"}) {
+    benchmark::RegisterBenchmark(material, step_block, std::string(material))
+        ->ArgNames({"n", "threads"})
+        ->Args({22, 1})
+        ->Args({22, 2})
+        ->Args({46, 1})
+        ->Args({46, 2})
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", minimum);
   }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
   return 0;
 }
