@@ -4,14 +4,16 @@
 // on a block with about 10k contact nodes (FCL candidates, two-pass,
 // Gauss-Seidel), 1 and 2 threads. Run:
 //   ./build/release/tests/bench/bench_contact
-//   ./build/release/tests/bench/bench_contact --benchmark_filter=block --benchmark_min_time=0.1
-// (Google Benchmark 1.7: --benchmark_min_time is in seconds, without a unit.)
+//   ./build/release/tests/bench/bench_contact --benchmark_filter=block --benchmark_repetitions=3
 //
 // Each run first steps until contact is established (60 steps for the
 // cylinder, which reaches the plane after about 15; 5 for the blocks, which
-// start in contact), then one iteration is one step, as many as
-// --benchmark_min_time asks for (default 0.5 s). Time is wall-clock.
-// Columns:
+// start in contact), then times the next 50 steps, one iteration each: a
+// fixed window (--benchmark_min_time does not apply), because the cost of
+// contact changes as the impact goes on (the warm-started Gauss-Seidel
+// needs fewer sweeps after the first steps), so a window sized by the
+// machine's speed would measure another part of the impact on another
+// machine. Time is wall-clock. Columns:
 //   Time          wall time per step
 //   contact_pct   detection + solve, in % of the step (the StepProfile's stages)
 //   contacts      the most contacts active in one timed step
@@ -35,6 +37,8 @@
 namespace {
 
 using namespace impact;
+
+constexpr int kTimedSteps = 50;
 
 const char* kBlocks = R"(
 end_time: 1.0
@@ -93,8 +97,7 @@ void contact_steps(benchmark::State& state, const std::string& scene, int warm) 
   int active = 0, sweeps = 0;
   for (auto _ : state) {
     if (!sim.step()) {
-      state.SkipWithError(
-          "the run stopped (unstable or at end_time): use a shorter --benchmark_min_time");
+      state.SkipWithError("the run stopped (unstable or at end_time) within the timed steps");
       break;
     }
     active = std::max(active, sim.contact_stats().active);
@@ -129,12 +132,14 @@ int main(int argc, char** argv) {
                                std::string(IMPACT_SOURCE_DIR) + "/demos/cylinder_oblique.yaml", 60)
       ->ArgName("threads")
       ->DenseRange(1, 2)
+      ->Iterations(kTimedSteps)
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
 #endif
   benchmark::RegisterBenchmark("block-on-block", contact_steps, blocks_scene(), 5)
       ->ArgName("threads")
       ->DenseRange(1, 2)
+      ->Iterations(kTimedSteps)
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
