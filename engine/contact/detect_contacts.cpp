@@ -16,8 +16,8 @@
 #include <span>
 #include <utility>
 
-#include "contact/contact_geometry.hpp"
 #include "contact/contact.hpp"
+#include "contact/contact_geometry.hpp"
 
 namespace impact {
 
@@ -49,7 +49,8 @@ Vec3 ball_point_velocity(const Model& m, int i, const Vec3& arm) {
 // Gauss-Seidel), a closest point at a corner (the corner node's), and one
 // on an edge is taken once, from the first facet that has it. Only facets
 // the centre is in front of count (a plate's far side is behind it).
-void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<ContactPoint>& out) {
+void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<ContactPoint>& out,
+                 ContactWorkspace& ws) {
   const auto& s = m.state;
   const ContactPair& pair = m.contacts[p];
   const Body& body = m.bodies[pair.a];
@@ -58,7 +59,8 @@ void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<Contact
   const double R = ball.ball_radius;
   const bool free_ball = m.rigid_of_node[c] >= 0;
   const AnalyticSurface sphere = AnalyticSurface::sphere(s.x[c], R);
-  std::vector<char> touched(body.node_count, 0);
+  std::vector<char>& touched = ws.ball_touched;
+  touched.assign(body.node_count, 0);
   for (int i = body.first_node; i < body.first_node + body.node_count; ++i) {
     const auto& k = m.info.constraint[i];
     if (k[0] && k[1] && k[2] && !free_ball) continue;  // nothing moves
@@ -73,7 +75,8 @@ void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<Contact
       touched[i - body.first_node] = 1;
     }
   }
-  std::vector<std::pair<int, int>> edges;  // edges already taken this step
+  std::vector<std::pair<int, int>>& edges = ws.ball_edges;  // edges already taken this step
+  edges.clear();
   const double ball_speed =
       s.v_star[c].norm() + (free_ball ? m.rigid[m.rigid_of_node[c]].omega.norm() * R : 0.0);
   for (const auto& f : pair.ball_facets) {
@@ -122,7 +125,8 @@ void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<Contact
 
 }  // namespace
 
-void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out) {
+void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out,
+                     ContactWorkspace& ws) {
   out.clear();
   const auto& s = m.state;
   for (int p = 0; p < static_cast<int>(m.contacts.size()); ++p) {
@@ -130,7 +134,7 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
     if (pair.penalty) continue;
     const Body& slave = m.bodies[pair.a];
     if (pair.kind == ContactPair::Kind::ball) {
-      detect_ball(m, st, p, out);
+      detect_ball(m, st, p, out, ws);
       continue;
     }
     if (pair.kind != ContactPair::Kind::surface) continue;

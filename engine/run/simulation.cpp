@@ -193,10 +193,10 @@ bool Simulation::step() {
   lap(3);
   predict_velocities(model_, st);
   lap(2);
-  detect_contacts(model_, st, contacts_);
+  detect_contacts(model_, st, contacts_, contact_workspace_);
   body_search_.detect(model_, st, contacts_);
   lap(3);
-  contact_stats_ = solve_contacts(model_, st, contacts_);
+  contact_stats_ = solve_contacts(model_, st, contacts_, contact_workspace_);
   if (!contact_stats_.converged) ++result_.contact_unconverged_steps;
   result_.contact_max_sweeps = std::max(result_.contact_max_sweeps, contact_stats_.sweeps);
   lap(4);

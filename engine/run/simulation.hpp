@@ -70,6 +70,7 @@ class Simulation {
   std::vector<ContactPoint> contacts_;
   std::vector<ContactPoint> penalty_contacts_;  // penalty body pairs, g^n < 0
   BodyContactSearch body_search_;
+  ContactWorkspace contact_workspace_;  // the contact stages' buffers, kept across steps
   ContactStats contact_stats_;
   double dt_initial_ = 0;
   double penalty_k_over_m_ = 0;  // largest k_i / m_i of the penalty pairs' nodes
