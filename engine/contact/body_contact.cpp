@@ -1,12 +1,13 @@
 #include "contact/body_contact.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include "boundary_extraction.hpp"
 #include "candidate_search.hpp"
@@ -18,10 +19,9 @@ namespace {
 
 // Below this fraction of the search margin a slave is "on" the facet's edge.
 constexpr double kCoincident = 1e-6;
-// A slave less than this fraction of the margin (2e-3 of the smallest edge) beside a facet's edge or
-// corner (measured along the facet) is above or below the facet, not beside
-// it: round-off of matching meshes and the nm drifts of a deforming one put
-// such nodes a hair outside.
+// A slave less than this fraction of the margin (2e-3 of the smallest edge) beside a facet's edge
+// or corner (measured along the facet) is above or below the facet, not beside it: round-off of
+// matching meshes and the nm drifts of a deforming one put such nodes a hair outside.
 constexpr double kBeside = 1e-2;
 
 // Outward unit normal of a facet at its centre (facet_area_vector).
@@ -93,7 +93,9 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
       for (const auto& f : s.surface.facets) {
         const int k = broadphase::facet_size(f);
         for (int i = 0; i < k; ++i, ++edges) {
-          const double d = (m.info.X[body.first_node + f[i]] - m.info.X[body.first_node + f[(i + 1) % k]]).norm();
+          const double d =
+              (m.info.X[body.first_node + f[i]] - m.info.X[body.first_node + f[(i + 1) % k]])
+                  .norm();
           h_min = std::min(h_min, d);
           sum += d;
         }
@@ -143,7 +145,8 @@ BodyContactSearch::~BodyContactSearch() = default;
 BodyContactSearch::BodyContactSearch(BodyContactSearch&&) noexcept = default;
 BodyContactSearch& BodyContactSearch::operator=(BodyContactSearch&&) noexcept = default;
 
-void BodyContactSearch::detect(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out) {
+void BodyContactSearch::detect(const Model& m, const StepTimes& st,
+                               std::vector<ContactPoint>& out) {
   if (any_bipotential_) detect_pairs(m, st.dt_next, false, out);
 }
 
@@ -194,18 +197,22 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     const Vec3* slave_normals =
         node_normals_[std::find(bodies_.begin(), bodies_.end(), pd.slave) - bodies_.begin()].data();
     const Vec3* master_normals =
-        node_normals_[std::find(bodies_.begin(), bodies_.end(), pd.master) - bodies_.begin()].data();
+        node_normals_[std::find(bodies_.begin(), bodies_.end(), pd.master) - bodies_.begin()]
+            .data();
     // The query in slices of slave nodes over the threads, concatenated in
     // order: the same sorted list as one find().
     const std::size_t n_slaves = search_->slave_nodes(pd.slave).size();
     constexpr std::size_t kSlice = 512;
     const std::size_t slices = (n_slaves + kSlice - 1) / kSlice;
-    std::vector<std::vector<broadphase::Candidate>> parts(slices);
+    auto& parts = parts_;
+    if (parts.size() < slices) parts.resize(slices);
     tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
       parts[i] = search_->find_slice(bp, margin_, i * kSlice, std::min(n_slaves, (i + 1) * kSlice));
     });
-    std::vector<broadphase::Candidate> cands;
-    for (auto& part : parts) cands.insert(cands.end(), part.begin(), part.end());
+    auto& cands = cands_;
+    cands.clear();
+    for (std::size_t i = 0; i < slices; ++i)
+      cands.insert(cands.end(), parts[i].begin(), parts[i].end());
     const Body& sb = m.bodies[pd.slave];
     const Body& mb = m.bodies[pd.master];
     const auto& surf = search_->surface(pd.master);
@@ -223,7 +230,8 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
       return w >= kCovered;
     };
     // Candidates come sorted by slave node: one group per node.
-    std::vector<std::size_t> group;
+    auto& group = group_;
+    group.clear();
     for (std::size_t k = 0; k < cands.size(); ++k)
       if (k == 0 || cands[k].slave_node != cands[k - 1].slave_node) group.push_back(k);
     group.push_back(cands.size());
@@ -233,65 +241,68 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     // Per node (in parallel, each writing its own slot), the facet with the
     // nearest closest point (an interior projection preferred), if its
     // predicted gap closes.
-    tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
-      for (int g = r.begin(); g < r.end(); ++g) {
-        const std::size_t k0 = group[g], k1 = group[g + 1];
-        const int node = sb.first_node + cands[k0].slave_node;
-        const auto& c = m.info.constraint[node];
-        if (c[0] && c[1] && c[2]) continue;
-        ContactPoint& best = best_[g];
-        double best_dist = std::numeric_limits<double>::infinity();
-        bool best_inside = false, found = false;
-        for (std::size_t k = k0; k < k1; ++k) {
-          const auto& f = surf.facets[cands[k].master_facet];
-          const int nf = broadphase::facet_size(f);
-          Vec3 corners[4];
-          for (int i = 0; i < nf; ++i) corners[i] = s.x[mb.first_node + f[i]];
-          ClosestPoint cp = closest_point(s.x[node], std::span<const Vec3>(corners, nf));
-          // A slave (almost) on an edge or a corner of the facet, or right
-          // above or below one (within kBeside of the margin sideways), as
-          // on matching meshes where nodes meet nodes: the direction from
-          // the closest point is round-off; take the facet's normal there.
-          if (!cp.inside) {
-            const Vec3 nf_dir = facet_normal(corners, nf);
-            const Vec3 d = s.x[node] - cp.point;
-            if (d.norm() < kCoincident * margin_ || (d - d.dot(nf_dir) * nf_dir).norm() < kBeside * margin_) {
-              cp.normal = nf_dir;
-              cp.gap = d.dot(nf_dir);
-              cp.inside = true;
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
+          for (int g = r.begin(); g < r.end(); ++g) {
+            const std::size_t k0 = group[g], k1 = group[g + 1];
+            const int node = sb.first_node + cands[k0].slave_node;
+            const auto& c = m.info.constraint[node];
+            if (c[0] && c[1] && c[2]) continue;
+            ContactPoint& best = best_[g];
+            double best_dist = std::numeric_limits<double>::infinity();
+            bool best_inside = false, found = false;
+            for (std::size_t k = k0; k < k1; ++k) {
+              const auto& f = surf.facets[cands[k].master_facet];
+              const int nf = broadphase::facet_size(f);
+              Vec3 corners[4];
+              for (int i = 0; i < nf; ++i) corners[i] = s.x[mb.first_node + f[i]];
+              ClosestPoint cp = closest_point(s.x[node], std::span<const Vec3>(corners, nf));
+              // A slave (almost) on an edge or a corner of the facet, or right
+              // above or below one (within kBeside of the margin sideways), as
+              // on matching meshes where nodes meet nodes: the direction from
+              // the closest point is round-off; take the facet's normal there.
+              if (!cp.inside) {
+                const Vec3 nf_dir = facet_normal(corners, nf);
+                const Vec3 d = s.x[node] - cp.point;
+                if (d.norm() < kCoincident * margin_ ||
+                    (d - d.dot(nf_dir) * nf_dir).norm() < kBeside * margin_) {
+                  cp.normal = nf_dir;
+                  cp.gap = d.dot(nf_dir);
+                  cp.inside = true;
+                }
+              }
+              if (cp.gap < -depth_limit_ || covered(f, nf, cp)) continue;
+              if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals)) continue;
+              // A facet the node's own surface does not face (their normals not
+              // opposed, e.g. the side of the other body's corner that a corner
+              // node touches) is not its contact.
+              if (cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing) continue;
+              const double dist = (s.x[node] - cp.point).norm();
+              const bool better =
+                  (cp.inside && !best_inside) || (cp.inside == best_inside && dist < best_dist);
+              if (!better) continue;
+              best_inside = cp.inside;
+              best_dist = dist;
+              found = true;
+              best = ContactPoint{};
+              best.pair = pd.pair;
+              best.node = node;
+              best.normal = cp.normal;
+              best.gap = cp.gap;
+              best.masters = nf;
+              for (int i = 0; i < nf; ++i) {
+                best.master_node[i] = mb.first_node + f[i];
+                best.N[i] = cp.N[i];
+              }
             }
+            if (!found) continue;
+            Vec3 u = s.v_star[best.node];
+            for (int i = 0; i < best.masters; ++i) u -= best.N[i] * s.v_star[best.master_node[i]];
+            found_[g] = best.gap + dt * u.dot(best.normal) < 0;
           }
-          if (cp.gap < -depth_limit_ || covered(f, nf, cp)) continue;
-          if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals)) continue;
-          // A facet the node's own surface does not face (their normals not
-          // opposed, e.g. the side of the other body's corner that a corner
-          // node touches) is not its contact.
-          if (cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing) continue;
-          const double dist = (s.x[node] - cp.point).norm();
-          const bool better = (cp.inside && !best_inside) ||
-                              (cp.inside == best_inside && dist < best_dist);
-          if (!better) continue;
-          best_inside = cp.inside;
-          best_dist = dist;
-          found = true;
-          best = ContactPoint{};
-          best.pair = pd.pair;
-          best.node = node;
-          best.normal = cp.normal;
-          best.gap = cp.gap;
-          best.masters = nf;
-          for (int i = 0; i < nf; ++i) {
-            best.master_node[i] = mb.first_node + f[i];
-            best.N[i] = cp.N[i];
-          }
-        }
-        if (!found) continue;
-        Vec3 u = s.v_star[best.node];
-        for (int i = 0; i < best.masters; ++i) u -= best.N[i] * s.v_star[best.master_node[i]];
-        found_[g] = best.gap + dt * u.dot(best.normal) < 0;
-      }
-    });
-    if (!pd.second && pd.slave != pd.master) mortar_weights(m, static_cast<int>(&pd - pairs_.data()), cands, group);
+        });
+    if (!pd.second && pd.slave != pd.master)
+      mortar_weights(m, static_cast<int>(&pd - pairs_.data()), cands, group);
     // In node order (deterministic): the first pass marks its slaves in contact.
     for (int g = 0; g < groups; ++g) {
       if (!found_[g]) continue;
@@ -313,7 +324,8 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
   constexpr double kSupportFacing = -0.5;
   const PairDirection& pd = pairs_[pair_direction];
   const auto& s = m.state;
-  const int ks = static_cast<int>(std::find(bodies_.begin(), bodies_.end(), pd.slave) - bodies_.begin());
+  const int ks =
+      static_cast<int>(std::find(bodies_.begin(), bodies_.end(), pd.slave) - bodies_.begin());
   const Body& sb = m.bodies[pd.slave];
   const Body& mb = m.bodies[pd.master];
   const auto& ssurf = search_->surface(pd.slave);
@@ -321,16 +333,21 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
   const auto& start = facet_start_[ks];
   const auto& around = node_facets_[ks];
   const int groups = static_cast<int>(group.size()) - 1;
-  std::vector<int> group_of(sb.node_count, -1);
+  std::vector<int>& group_of = mortar_.group_of;
+  group_of.assign(sb.node_count, -1);
   for (int g = 0; g < groups; ++g) group_of[cands[group[g]].slave_node] = g;
   auto corners_of = [&](const broadphase::Facet& f, int nf, Vec3* c) {
     for (int i = 0; i < nf; ++i) c[i] = s.x[sb.first_node + f[i]];
   };
   const auto& areas = facet_areas_[ks];
-  auto facing = [&](int fi, const Vec3& n) { return areas[fi].dot(n) < kSupportFacing * areas[fi].norm(); };
+  auto facing = [&](int fi, const Vec3& n) {
+    return areas[fi].dot(n) < kSupportFacing * areas[fi].norm();
+  };
   // The facets the active slaves' supports need, in facet order.
-  std::vector<int> slot_of(ssurf.facet_count(), -1);
-  std::vector<int> needed;
+  std::vector<int>& slot_of = mortar_.slot_of;
+  std::vector<int>& needed = mortar_.needed;
+  slot_of.assign(ssurf.facet_count(), -1);
+  needed.clear();
   for (int g = 0; g < groups; ++g) {
     if (!found_[g]) continue;
     const int ln = cands[group[g]].slave_node;
@@ -344,63 +361,73 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
     }
   auto& cache = mortar_cache_.at(pair_direction);
   cache.resize(ssurf.facets.size());
-  std::vector<const MortarFacet*> integrals(needed.size());
+  std::vector<const MortarFacet*>& integrals = mortar_.integrals;
+  integrals.assign(needed.size(), nullptr);
+  // Per thread (its index in the arena: no two running tasks share one).
+  if (mortar_.scratch.size() < static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()))
+    mortar_.scratch.resize(tbb::this_task_arena::max_concurrency());
   const bool radial = m.dimension == Dimension::axisymmetric;
   // Each facet against the candidate master facets of its corners (the
   // cached integrals while they hold).
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, needed.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<int> facets;
-    std::vector<MortarMaster> masters;
-    std::vector<Vec3> offsets;
-    for (std::size_t j = r.begin(); j < r.end(); ++j) {
-      const auto& f = ssurf.facets[needed[j]];
-      const int nf = broadphase::facet_size(f);
-      facets.clear();
-      for (int i = 0; i < nf; ++i) {
-        const int g = group_of[f[i]];
-        if (g < 0) continue;
-        for (std::size_t k = group[g]; k < group[g + 1]; ++k) facets.push_back(cands[k].master_facet);
-      }
-      std::sort(facets.begin(), facets.end());
-      facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
-      Vec3 c[4];
-      corners_of(f, nf, c);
-      offsets.clear();
-      for (int i = 0; i < nf; ++i) offsets.push_back(c[i] - c[0]);
-      for (int mf : facets) {
-        const auto& F = msurf.facets[mf];
-        for (int i = 0; i < broadphase::facet_size(F); ++i) offsets.push_back(s.x[mb.first_node + F[i]] - c[0]);
-      }
-      MortarCache& entry = cache[needed[j]];
-      integrals[j] = &entry.integrals;
-      if (entry.valid && entry.masters == facets && entry.offsets.size() == offsets.size()) {
-        const Vec3& a = areas[needed[j]];
-        const Vec3 n = a.normalized();
-        const double size = nf == 2 ? a.norm() : std::sqrt(a.norm());  // a segment's area vector: its length
-        double slid = 0;
-        for (std::size_t i = 0; i < offsets.size(); ++i) {
-          const Vec3 d = offsets[i] - entry.offsets[i];
-          slid = std::max(slid, (d - d.dot(n) * n).norm());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, needed.size(), 16),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        MortarScratch& scratch = mortar_.scratch[tbb::this_task_arena::current_thread_index()];
+        std::vector<int>& facets = scratch.facets;
+        std::vector<MortarMaster>& masters = scratch.masters;
+        std::vector<Vec3>& offsets = scratch.offsets;
+        for (std::size_t j = r.begin(); j < r.end(); ++j) {
+          const auto& f = ssurf.facets[needed[j]];
+          const int nf = broadphase::facet_size(f);
+          facets.clear();
+          for (int i = 0; i < nf; ++i) {
+            const int g = group_of[f[i]];
+            if (g < 0) continue;
+            for (std::size_t k = group[g]; k < group[g + 1]; ++k)
+              facets.push_back(cands[k].master_facet);
+          }
+          std::sort(facets.begin(), facets.end());
+          facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
+          Vec3 c[4];
+          corners_of(f, nf, c);
+          offsets.clear();
+          for (int i = 0; i < nf; ++i) offsets.push_back(c[i] - c[0]);
+          for (int mf : facets) {
+            const auto& F = msurf.facets[mf];
+            for (int i = 0; i < broadphase::facet_size(F); ++i)
+              offsets.push_back(s.x[mb.first_node + F[i]] - c[0]);
+          }
+          MortarCache& entry = cache[needed[j]];
+          integrals[j] = &entry.integrals;
+          if (entry.valid && entry.masters == facets && entry.offsets.size() == offsets.size()) {
+            const Vec3& a = areas[needed[j]];
+            const Vec3 n = a.normalized();
+            const double size =
+                nf == 2 ? a.norm() : std::sqrt(a.norm());  // a segment's area vector: its length
+            double slid = 0;
+            for (std::size_t i = 0; i < offsets.size(); ++i) {
+              const Vec3 d = offsets[i] - entry.offsets[i];
+              slid = std::max(slid, (d - d.dot(n) * n).norm());
+            }
+            if (slid <= kMortarSlide * size) continue;
+          }
+          masters.clear();
+          for (int mf : facets) {
+            const auto& F = msurf.facets[mf];
+            MortarMaster mm;
+            mm.corners = broadphase::facet_size(F);
+            for (int i = 0; i < mm.corners; ++i) {
+              mm.node[i] = mb.first_node + F[i];
+              mm.x[i] = s.x[mm.node[i]];
+            }
+            masters.push_back(mm);
+          }
+          integrate_mortar_facet(std::span<const Vec3>(c, nf), masters, radial, entry.integrals);
+          entry.valid = true;
+          entry.masters = facets;
+          entry.offsets = offsets;
         }
-        if (slid <= kMortarSlide * size) continue;
-      }
-      masters.clear();
-      for (int mf : facets) {
-        const auto& F = msurf.facets[mf];
-        MortarMaster mm;
-        mm.corners = broadphase::facet_size(F);
-        for (int i = 0; i < mm.corners; ++i) {
-          mm.node[i] = mb.first_node + F[i];
-          mm.x[i] = s.x[mm.node[i]];
-        }
-        masters.push_back(mm);
-      }
-      integrate_mortar_facet(std::span<const Vec3>(c, nf), masters, radial, entry.integrals);
-      entry.valid = true;
-      entry.masters = facets;
-      entry.offsets = offsets;
-    }
-  });
+      });
   // Each active slave's weights: kappa_j = sum_F int psi_s N_j / sum_F int psi_s.
   tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
     for (int g = r.begin(); g < r.end(); ++g) {

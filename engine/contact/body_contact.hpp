@@ -53,7 +53,8 @@ class BodyContactSearch {
   void detect_pairs(const Model& m, double dt, bool penalty, std::vector<ContactPoint>& out);
   // The first pass's mortar weights (mortar.hpp) in place of the closest
   // point's N_i, for its active slaves whose support the master covers.
-  void mortar_weights(const Model& m, int pair_direction, const std::vector<broadphase::Candidate>& cands,
+  void mortar_weights(const Model& m, int pair_direction,
+                      const std::vector<broadphase::Candidate>& cands,
                       const std::vector<std::size_t>& group);
   // A slave facet's mortar integrals, kept while its candidate master
   // facets stay the same and no corner (its own or theirs) has moved along
@@ -61,25 +62,44 @@ class BodyContactSearch {
   // corner.
   struct MortarCache {
     bool valid = false;
-    std::vector<int> masters;  // the candidate master facets, sorted
-    std::vector<Vec3> offsets; // the corners relative to the slave facet's first, when integrated
+    std::vector<int> masters;   // the candidate master facets, sorted
+    std::vector<Vec3> offsets;  // the corners relative to the slave facet's first, when integrated
     MortarFacet integrals;
   };
   std::vector<std::vector<MortarCache>> mortar_cache_;  // per entry of pairs_, per slave facet
   bool any_penalty_ = false, any_bipotential_ = false;
   std::unique_ptr<broadphase::CandidateSearch> search_;
   std::vector<PairDirection> pairs_;
-  std::vector<int> bodies_;                 // bodies with a surface
-  std::vector<std::vector<Vec3>> predicted_;  // per body in bodies_, local node ids
+  std::vector<int> bodies_;                      // bodies with a surface
+  std::vector<std::vector<Vec3>> predicted_;     // per body in bodies_, local node ids
   std::vector<std::vector<Vec3>> node_normals_;  // per body in bodies_, at x^n
-  std::vector<std::vector<Vec3>> facet_areas_;   // per body in bodies_, per facet: its area vector at x^n
+  std::vector<std::vector<Vec3>>
+      facet_areas_;  // per body in bodies_, per facet: its area vector at x^n
   // Per body in bodies_: the facets around each surface node (local ids), CSR.
   std::vector<std::vector<int>> facet_start_, node_facets_;
-  double margin_ = 0;                       // candidate search margin (m)
-  double depth_limit_ = 0;                  // deeper than this behind a facet: not its contact
-  std::vector<char> first_pass_active_;     // local slave nodes of the last first pass in contact
-  std::vector<ContactPoint> best_;          // per candidate group (slave node): its contact
-  std::vector<char> found_;                 // ... and whether it is active
+  double margin_ = 0;                    // candidate search margin (m)
+  double depth_limit_ = 0;               // deeper than this behind a facet: not its contact
+  std::vector<char> first_pass_active_;  // local slave nodes of the last first pass in contact
+  std::vector<ContactPoint> best_;       // per candidate group (slave node): its contact
+  std::vector<char> found_;              // ... and whether it is active
+  // Per-step buffers, kept so that their capacity is (no allocation once
+  // the contacts have reached their size): the candidates of a pair
+  // direction (per slice of slave nodes, and concatenated), the first
+  // candidate of each slave node's group, and mortar_weights' arrays.
+  std::vector<std::vector<broadphase::Candidate>> parts_;
+  std::vector<broadphase::Candidate> cands_;
+  std::vector<std::size_t> group_;
+  struct MortarScratch {  // one per thread
+    std::vector<int> facets;
+    std::vector<MortarMaster> masters;
+    std::vector<Vec3> offsets;
+  };
+  struct MortarBuffers {
+    std::vector<int> group_of, slot_of, needed;
+    std::vector<const MortarFacet*> integrals;
+    std::vector<MortarScratch> scratch;
+  };
+  MortarBuffers mortar_;
 };
 
 }  // namespace impact

@@ -7,6 +7,17 @@
 
 namespace impact {
 
+// A take adds at most one word to the pool; there are at most `contacts`
+// colours.
+void ContactColouring::reserve(std::size_t resources, std::size_t contacts, std::size_t takes) {
+  head_.reserve(resources);
+  pool_.reserve(takes);
+  colour_of_.reserve(contacts);
+  colour_start_.reserve(contacts + 1);
+  by_colour_.reserve(contacts);
+  fill_.reserve(contacts);
+}
+
 void ContactColouring::begin(int resources, int contacts) {
   colours_ = 0;
   head_.assign(resources, -1);

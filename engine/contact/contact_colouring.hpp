@@ -13,6 +13,7 @@
 // many colours as it has contacts; a node, a few).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -21,6 +22,10 @@ namespace impact {
 
 class ContactColouring {
  public:
+  // Capacity for `resources` resources, `contacts` contacts and `takes`
+  // (resource, contact) pairs in all, so that colourings within these sizes
+  // allocate nothing.
+  void reserve(std::size_t resources, std::size_t contacts, std::size_t takes);
   // Starts a colouring of `contacts` contacts over resources 0 .. resources-1.
   void begin(int resources, int contacts);
   // Colours contact k (k increasing from one call to the next), which touches

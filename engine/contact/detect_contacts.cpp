@@ -77,6 +77,7 @@ void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<Contact
   }
   std::vector<std::pair<int, int>>& edges = ws.ball_edges;  // edges already taken this step
   edges.clear();
+  edges.reserve(pair.ball_facets.size());  // at most one edge per facet
   const double ball_speed =
       s.v_star[c].norm() + (free_ball ? m.rigid[m.rigid_of_node[c]].omega.norm() * R : 0.0);
   for (const auto& f : pair.ball_facets) {

@@ -50,6 +50,9 @@ constexpr double kVelocityTolerance = 1e-6;
 // the parallel_for costs more than it saves).
 constexpr int kParallelColour = 256;
 
+// A slave node and its masters: the most nodes one contact touches.
+constexpr std::size_t kNodesPerContact = 1 + kMaxMasters;
+
 // The exact local impulse of a contact with isotropic W = 1 / mass: the
 // radial return (contact_laws.hpp), in the pair's friction (isotropic, or
 // orthotropic in the scaled metric).
@@ -69,6 +72,7 @@ void solve_surface_contacts(Model& m, const StepTimes& st, const std::vector<Con
   // The contacts by node, in contact order for one node (a stable sort,
   // written as a sort on (node, index), which allocates no buffer).
   std::vector<int>& order = ws.order;
+  order.reserve(cps.capacity());  // see solve_contacts
   order.resize(cps.size());
   for (std::size_t k = 0; k < cps.size(); ++k) order[k] = static_cast<int>(k);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -120,6 +124,19 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   auto& s = m.state;
   std::vector<Vec3>& r = ws.impulses;
   const double dt = st.dt_next;
+  // Capacity for as many contacts as cps can hold (see solve_contacts): a
+  // contact touches at most kNodesPerContact nodes and resources.
+  const std::size_t capacity = cps.capacity();
+  const std::size_t node_capacity =
+      std::min(kNodesPerContact * capacity, static_cast<std::size_t>(s.size()));
+  for (auto* v : {&ws.w, &ws.q_size}) v->reserve(capacity);
+  for (auto* v : {&ws.anisotropic, &ws.local_ok}) v->reserve(capacity);
+  ws.w_rigid.reserve(capacity);
+  ws.slots.reserve(capacity);
+  ws.nodes.reserve(kNodesPerContact * capacity);  // before the repeated nodes go
+  ws.moved.reserve(node_capacity);
+  ws.colouring.reserve(node_capacity + m.rigid.size(), capacity, kNodesPerContact * capacity);
+  m.contact_memory.reserve(capacity);
   RigidView& rigid = ws.rigid;
   rigid.reset(m);
   std::vector<double>& W = ws.w;
@@ -316,7 +333,11 @@ ContactStats solve_contacts(Model& m, const StepTimes& st, const std::vector<Con
   auto& s = m.state;
   ContactStats stats;
   stats.active = static_cast<int>(cps.size());
+  // Every buffer is reserved for cps.capacity() contacts: the caller's
+  // vector keeps its capacity too, so they grow only when it does (a few
+  // times in a run, as the contact set reaches new sizes).
   std::vector<Vec3>& r = ws.impulses;
+  r.reserve(cps.capacity());
   r.assign(cps.size(), Vec3::Zero());
   bool coupled = false;
   for (const ContactPoint& cp : cps)
