@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -49,7 +48,9 @@ Vec3 bilinear(const Quad& q, double xi, double eta) {
                  (1 + xi) * (1 + eta) * q[2] + (1 - xi) * (1 + eta) * q[3]);
 }
 
-ClosestPoint on_quad(const Vec3& xs, const Quad& q) { return closest_point_quad(xs, q[0], q[1], q[2], q[3]); }
+ClosestPoint on_quad(const Vec3& xs, const Quad& q) {
+  return closest_point_quad(xs, q[0], q[1], q[2], q[3]);
+}
 
 // A random convex quad of side L: the square [-L/2, L/2]^2 with corners moved
 // in plane by up to `jitter` L/2 and out of plane by +-warp L (alternating
@@ -129,7 +130,8 @@ Sampled refine(const Vec3& xs, const Quad& q, Sampled s, double half_width) {
 double max_tangent_sum(const Quad& q) {
   const Vec3 a1 = 0.25 * (q[1] + q[2] - q[0] - q[3]), a2 = 0.25 * (q[2] + q[3] - q[0] - q[1]),
              a3 = 0.25 * (q[0] - q[1] + q[2] - q[3]);
-  return std::max((a1 - a3).norm(), (a1 + a3).norm()) + std::max((a2 - a3).norm(), (a2 + a3).norm());
+  return std::max((a1 - a3).norm(), (a1 + a3).norm()) +
+         std::max((a2 - a3).norm(), (a2 + a3).norm());
 }
 
 void expect_shape_functions(const ClosestPoint& cp, std::span<const Vec3> x, double scale) {
@@ -228,7 +230,9 @@ TEST(ContactGeometrySegment, ContinuousAroundTheEnd) {
     for (int d = 0; d < 2; ++d) {
       Vec3 e = Vec3::Zero();
       e[d] = h;
-      const double fd = (closest_point_segment(xs + e, a, b).gap - closest_point_segment(xs - e, a, b).gap) / (2 * h);
+      const double fd =
+          (closest_point_segment(xs + e, a, b).gap - closest_point_segment(xs - e, a, b).gap) /
+          (2 * h);
       // Truncation h^2 / dist^2 ~ 1e-11 in a region, but up to h / (2 dist)
       // ~ 2e-6 where the difference straddles the hand-over (the gap is C1,
       // its curvature jumps there); round-off 1e-16 / h.
@@ -238,14 +242,17 @@ TEST(ContactGeometrySegment, ContinuousAroundTheEnd) {
 }
 
 TEST(ContactGeometrySegment, DegenerateThrows) {
-  EXPECT_THROW(closest_point_segment(Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(1, 2, 0)), std::invalid_argument);
+  EXPECT_THROW(closest_point_segment(Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(1, 2, 0)),
+               std::invalid_argument);
   // Only z differs: zero length in the x-y plane.
-  EXPECT_THROW(closest_point_segment(Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(1, 2, 5)), std::invalid_argument);
+  EXPECT_THROW(closest_point_segment(Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(1, 2, 5)),
+               std::invalid_argument);
   // Below the relative tolerance: the ends agree to 1e-12 of their coordinates.
   EXPECT_THROW(closest_point_segment(Vec3(0, 0, 0), Vec3(1e3, 0, 0), Vec3(1e3 + 1e-9, 0, 0)),
                std::invalid_argument);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(closest_point_segment(Vec3(0, 0, 0), Vec3(nan, 0, 0), Vec3(1, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(closest_point_segment(Vec3(0, 0, 0), Vec3(nan, 0, 0), Vec3(1, 0, 0)),
+               std::invalid_argument);
   // Small but well resolved: fine.
   EXPECT_NO_THROW(closest_point_segment(Vec3(0, 0, 0), Vec3(1e-9, 0, 0), Vec3(2e-9, 0, 0)));
 }
@@ -288,16 +295,22 @@ TEST(ContactGeometryTriangle, Regions) {
 
 TEST(ContactGeometryTriangle, DegenerateThrows) {
   const Vec3 xs(0, 0, 1);
-  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(2, 2, 2)), std::invalid_argument);
-  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)), std::invalid_argument);
-  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(2, 2, 2)),
+               std::invalid_argument);
+  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)),
+               std::invalid_argument);
+  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0, 0)),
+               std::invalid_argument);
   // A sliver whose angles are below 1e-10 rad: its normal would be noise.
-  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1e-11, 0)), std::invalid_argument);
+  EXPECT_THROW(closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1e-11, 0)),
+               std::invalid_argument);
   // Thin (aspect 1e-6) but sound.
-  const ClosestPoint c = closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1e-6, 0));
+  const ClosestPoint c =
+      closest_point_triangle(xs, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1e-6, 0));
   EXPECT_NEAR((c.normal - Vec3(0, 0, 1)).norm(), 0, 1e-9);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(closest_point_triangle(xs, Vec3(nan, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)), std::invalid_argument);
+  EXPECT_THROW(closest_point_triangle(xs, Vec3(nan, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)),
+               std::invalid_argument);
 }
 
 // ------------------------------------------------------------------- quad
@@ -315,12 +328,13 @@ struct IterationStats {
   double mean() const { return static_cast<double>(total) / static_cast<double>(count); }
   long above(int k) const {
     long n = 0;
-    for (std::size_t i = static_cast<std::size_t>(k) + 1; i < histogram.size(); ++i) n += histogram[i];
+    for (std::size_t i = static_cast<std::size_t>(k) + 1; i < histogram.size(); ++i)
+      n += histogram[i];
     return n;
   }
   void print(const char* what) const {
-    std::cout << "[ iterations ] " << what << ": mean " << static_cast<double>(total) / count << ", max "
-              << max << ", histogram";
+    std::cout << "[ iterations ] " << what << ": mean " << static_cast<double>(total) / count
+              << ", max " << max << ", histogram";
     for (int i = 0; i <= max; ++i)
       if (histogram[i]) std::cout << " " << i << ":" << histogram[i];
     std::cout << "\n";
@@ -348,7 +362,8 @@ void check_against_sampling(double jitter, double warp, double reach, double hei
     // No sample is closer than the closest point (up to round-off) ...
     EXPECT_LE(std::abs(cp.gap), dense.d + 4 * coords) << "case " << c;
     // ... and the nearest sample to it is at most h/2 away in each coordinate.
-    EXPECT_LE(dense.d - std::abs(cp.gap), 0.5 * h * max_tangent_sum(q) + 4 * coords) << "case " << c;
+    EXPECT_LE(dense.d - std::abs(cp.gap), 0.5 * h * max_tangent_sum(q) + 4 * coords)
+        << "case " << c;
 
     // The refinement converges to the true minimum near the best sample: the
     // gap agrees to round-off (the Newton tolerance 1e-12 in coordinates
@@ -371,7 +386,8 @@ void check_against_sampling(double jitter, double warp, double reach, double hei
     if (cp.inside) {
       // Interior: x_s - x_c is along the normal (a stationary point).
       const Vec3 r = xs - cp.point;
-      EXPECT_LE((r - r.dot(cp.normal) * cp.normal).norm(), 1e-9 * scale + 4 * coords) << "case " << c;
+      EXPECT_LE((r - r.dot(cp.normal) * cp.normal).norm(), 1e-9 * scale + 4 * coords)
+          << "case " << c;
     }
   }
 }
@@ -382,8 +398,8 @@ TEST(ContactGeometryQuad, RandomWarpedAgainstSampling) {
   std::array<int, 3> regions{};
   check_against_sampling(0.3, 0.2, 0.9, 0.5, 300, 11, stats, regions);
   stats.print("warped quads, slaves within L/2");
-  std::cout << "[ regions    ] interior " << regions[0] << ", edge " << regions[1] << ", vertex " << regions[2]
-            << "\n";
+  std::cout << "[ regions    ] interior " << regions[0] << ", edge " << regions[1] << ", vertex "
+            << regions[2] << "\n";
   EXPECT_GT(regions[0], 20);
   EXPECT_GT(regions[1], 20);
   EXPECT_GT(regions[2], 20);
@@ -432,7 +448,8 @@ TEST(ContactGeometryQuad, PlanarQuadIsTwoTriangles) {
     EXPECT_NEAR(cq.gap, t.gap, 16 * coords) << "case " << c;
     // The normals agree up to the round-off of a planar quad given in world
     // coordinates (corners ~10 L from the origin).
-    EXPECT_NEAR((cq.normal - t.normal).norm(), 0, 1e-13 * (1 + f.origin.norm() / f.L)) << "case " << c;
+    EXPECT_NEAR((cq.normal - t.normal).norm(), 0, 1e-13 * (1 + f.origin.norm() / f.L))
+        << "case " << c;
     EXPECT_LE((cq.point - t.point).norm(), 16 * coords) << "case " << c;
     ++compared;
   }
@@ -512,7 +529,8 @@ TEST(ContactGeometryQuad, GapGradientIsTheNormal) {
       e[d] = h;
       const double fq = (on_quad(xs + e, q).gap - on_quad(xs - e, q).gap) / (2 * h);
       const double ft = (closest_point_triangle(xs + e, q[0], q[1], q[2]).gap -
-                         closest_point_triangle(xs - e, q[0], q[1], q[2]).gap) / (2 * h);
+                         closest_point_triangle(xs - e, q[0], q[1], q[2]).gap) /
+                        (2 * h);
       EXPECT_NEAR(fq, cp.normal[d], 1e-6) << "case " << c << " region " << cp.region;
       EXPECT_NEAR(ft, ct.normal[d], 1e-6) << "case " << c << " region " << ct.region;
     }
@@ -533,8 +551,9 @@ TEST(ContactGeometryQuad, ContinuousAcrossEdges) {
     bool crossed = false;
     for (int k = 1; k <= 400; ++k) {
       const ClosestPoint c = on_quad(Vec3(0.8 + k * step, 0.4, z), q);
-      EXPECT_LE(std::abs(c.gap - prev.gap), step * (1 + 1e-9)) << k;  // the signed distance is 1-Lipschitz
-      EXPECT_LE((c.normal - prev.normal).norm(), 50 * step) << k;     // turns at most at rate 1/dist
+      EXPECT_LE(std::abs(c.gap - prev.gap), step * (1 + 1e-9))
+          << k;  // the signed distance is 1-Lipschitz
+      EXPECT_LE((c.normal - prev.normal).norm(), 50 * step) << k;  // turns at most at rate 1/dist
       crossed = crossed || (prev.inside && !c.inside);
       prev = c;
     }
@@ -561,7 +580,8 @@ TEST(ContactGeometryQuad, CollapsedCornerIsTheTriangle) {
     }
   }
   stats.print("collapsed quad");
-  const ClosestPoint at = closest_point_quad(Vec3(0, 0, 0.5), x0, x1, x2, x0);  // above the collapsed corner
+  const ClosestPoint at =
+      closest_point_quad(Vec3(0, 0, 0.5), x0, x1, x2, x0);  // above the collapsed corner
   EXPECT_NEAR(at.gap, 0.5, 1e-12);
   EXPECT_NEAR((at.normal - Vec3(0, 0, 1)).norm(), 0, 1e-9);
 }
@@ -601,7 +621,8 @@ TEST(ContactGeometry, DispatchAndShapeFunctions) {
       std::array<Vec3, 4> x = q;
       if (n == 2)
         for (Vec3& p : x) p.z() = 0;  // a 2D segment lives in z = 0
-      const ClosestPoint cp = closest_point(xs, std::span<const Vec3>(x.data(), static_cast<std::size_t>(n)));
+      const ClosestPoint cp =
+          closest_point(xs, std::span<const Vec3>(x.data(), static_cast<std::size_t>(n)));
       EXPECT_EQ(cp.n_corners, n);
       expect_shape_functions(cp, std::span<const Vec3>(x.data(), 4), scale);
       EXPECT_EQ(cp.inside, cp.region == region_interior);
@@ -646,32 +667,80 @@ TEST(ContactGeometry, NoAllocation) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
-// Cost per query, printed (not asserted: the machine is shared).
-TEST(ContactGeometry, Timing) {
+// The closest point is the facet's, not its corner numbering's: the same
+// warped quad (or triangle) with its corners renumbered cyclically is the
+// same surface with the same outward side, and with the loop reversed the
+// same surface facing the other way. Every path of closest_point_quad (one
+// Newton start, the four extra starts, the edges, Newton from an edge) sees
+// its inputs in another order, so an index slip (N on the wrong corner, an
+// edge region numbered from the wrong corner, a sign) shows here. This
+// replaces a timing print: query costs belong in tests/bench.
+TEST(ContactGeometry, CornerOrderDoesNotMatter) {
   std::mt19937 rng(71);
-  const int n = 2000;
-  std::vector<Quad> quads;
-  std::vector<Vec3> slaves;
-  for (int c = 0; c < n; ++c) {
+  double worst_point = 0, worst_gap = 0, worst_normal = 0, worst_N = 0;
+  std::array<int, 3> regions{};
+  int several_starts = 0;
+  for (int c = 0; c < 2000; ++c) {
     const Frame f = random_frame(rng);
-    quads.push_back(random_quad(rng, f, 0.3, 0.1));
-    slaves.push_back(random_slave(rng, f, 0.8, 0.2));
+    // Half mildly warped (0.1 L), half strongly (0.3 L); a third of the
+    // slaves far off the facet (up to 1.5 L aside, 1 L above or below), where
+    // the warped quad needs the extra Newton starts.
+    const Quad q = random_quad(rng, f, 0.3, c % 2 ? 0.1 : 0.3);
+    const Vec3 xs = random_slave(rng, f, c % 3 ? 0.8 : 1.5, c % 3 ? 0.2 : 1.0);
+    // Round-off of positions near |origin| (as in check_against_sampling).
+    const double coords = (f.origin.norm() + f.L) * 1e-15;
+    for (const int n : {3, 4}) {
+      const ClosestPoint ref =
+          closest_point(xs, std::span<const Vec3>(q.data(), static_cast<std::size_t>(n)));
+      ++regions[ref.region == region_interior ? 0 : is_edge_region(ref.region) ? 1 : 2];
+      // One Newton run takes 3 to 7 iterations (RandomWarpedAgainstSampling).
+      if (n == 4 && ref.iterations > 8) ++several_starts;
+      for (int shift = 0; shift < n; ++shift)
+        for (const bool reversed : {false, true}) {
+          // Corner i of the renumbered facet is corner map[i] of q.
+          std::array<int, 4> map{};
+          std::array<Vec3, 4> x;
+          for (int i = 0; i < n; ++i) {
+            map[i] = reversed ? (shift - i + n) % n : (shift + i) % n;
+            x[i] = q[map[i]];
+          }
+          const ClosestPoint cp =
+              closest_point(xs, std::span<const Vec3>(x.data(), static_cast<std::size_t>(n)));
+          const double sign = reversed ? -1.0 : 1.0;
+          // The point and the gap to 16 round-offs of the coordinates (the
+          // figure PlanarQuadIsTwoTriangles allows; seen: under 1).
+          EXPECT_LE((cp.point - ref.point).norm(), 16 * coords) << "case " << c << " n " << n;
+          EXPECT_NEAR(cp.gap, sign * ref.gap, 16 * coords) << "case " << c << " n " << n;
+          // The normal is a unit vector of x_s - x_c (edge, vertex) or of the
+          // facet's tangents (interior): its round-off is that of the
+          // positions over the length it is normalised by, the gap or the
+          // facet size, whichever is smaller.
+          const double length = std::min(std::abs(ref.gap), f.L);
+          EXPECT_LE((cp.normal - sign * ref.normal).norm(), 16 * coords / length)
+              << "case " << c << " n " << n;
+          // N: the point's coordinates in units of the facet size.
+          for (int i = 0; i < n; ++i)
+            EXPECT_NEAR(cp.N[i], ref.N[map[i]], 16 * coords / f.L)
+                << "case " << c << " n " << n << " i " << i;
+          worst_point = std::max(worst_point, (cp.point - ref.point).norm() / coords);
+          worst_gap = std::max(worst_gap, std::abs(cp.gap - sign * ref.gap) / coords);
+          worst_normal =
+              std::max(worst_normal, (cp.normal - sign * ref.normal).norm() * length / coords);
+          for (int i = 0; i < n; ++i)
+            worst_N = std::max(worst_N, std::abs(cp.N[i] - ref.N[map[i]]) * f.L / coords);
+        }
+    }
   }
-  const int repeat = 100;
-  auto time = [&](auto&& query) {
-    double sink = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int r = 0; r < repeat; ++r)
-      for (int c = 0; c < n; ++c) sink += query(slaves[c], quads[c]);
-    const auto t1 = std::chrono::steady_clock::now();
-    EXPECT_TRUE(std::isfinite(sink));
-    return std::chrono::duration<double, std::nano>(t1 - t0).count() / (n * repeat);
-  };
-  const double ts = time([](const Vec3& xs, const Quad& q) { return closest_point_segment(xs, q[0], q[1]).gap; });
-  const double tt = time([](const Vec3& xs, const Quad& q) { return closest_point_triangle(xs, q[0], q[1], q[2]).gap; });
-  const double tq = time([](const Vec3& xs, const Quad& q) { return on_quad(xs, q).gap; });
-  std::cout << "[ timing     ] ns per query: segment " << ts << ", triangle " << tt << ", warped quad " << tq
-            << "\n";
+  std::cout << "[ reorder    ] worst, in round-offs: point " << worst_point << ", gap " << worst_gap
+            << ", normal " << worst_normal << ", N " << worst_N << "; regions " << regions[0]
+            << " interior, " << regions[1] << " edge, " << regions[2] << " vertex; "
+            << several_starts << " quads with several Newton runs\n";
+  // Every region and the several-start path were met (else the renumbering
+  // would not have been checked there).
+  EXPECT_GT(regions[0], 100);
+  EXPECT_GT(regions[1], 100);
+  EXPECT_GT(regions[2], 100);
+  EXPECT_GT(several_starts, 10);
 }
 
 }  // namespace
