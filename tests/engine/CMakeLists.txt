@@ -11,6 +11,7 @@ impact_add_test(test_analytic_surface geometry/test_analytic_surface.cpp impact_
 impact_add_test(test_boundary_conditions step/test_boundary_conditions.cpp impact_engine)
 impact_add_test(test_contact_geometry contact/test_contact_geometry.cpp impact_engine)
 impact_add_test(test_mortar contact/test_mortar.cpp impact_engine)
+impact_add_test(test_contact_laws contact/test_contact_laws.cpp impact_engine)
 impact_add_test(test_mesh_readers mesh/test_mesh_readers.cpp impact_mesh
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
 target_compile_definitions(test_mesh_readers PRIVATE
