@@ -273,7 +273,8 @@ TEST(RadialReturn, StickSlipBoundary) {
 // converges to the same fixed point, the radial return. The iteration stops
 // when |dr| <= 1e-13 P; with a contraction factor c per iteration the
 // error left is at most |dr| c / (1 - c): c = 1 - 0.01 at rho = 0.01 / w
-// gives 1e-11 P, and the slip term mu |u_t| slows it a little more: 1e-10 P.
+// gives 1e-11 P, and the slip term mu |u_t| slows it a little more (seen
+// 2e-11 P): 1e-10 P.
 // Adapted, rho grows by 3/2 per iteration from 0.01 / w to near 1 / w in
 // about ten, and the run then takes what one from a good start takes (seen
 // at most 147 iterations, against 4906 at the fixed 0.01 / w): 300 bounds it.
@@ -281,6 +282,7 @@ TEST(BipotentialIteration, IsotropicFromFarOffRho) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
   int worst_adapted = 0, worst_fixed = 0;
+  double worst_value = 0, worst_residual = 0;
   for (int c = 0; c < 150; ++c) {
     const double w = 1e-3 * (1 + unit(rng));
     const Mat3 W = w * Mat3::Identity();
@@ -301,14 +303,20 @@ TEST(BipotentialIteration, IsotropicFromFarOffRho) {
             << "case " << c << " rho " << start << " adapt " << adapt;
         (adapt ? worst_adapted : worst_fixed) =
             std::max(adapt ? worst_adapted : worst_fixed, b.iterations);
-        // The result is a fixed point of the law to its stopping tolerance.
+        worst_value = std::max(worst_value, (b.r - expected).norm() / P);
+        // A fixed point of the law to the same 1e-10: the residual at
+        // rho = 1 / w is Lipschitz in r with constant 1 + rho w (1 + mu) <= 3
+        // (mu <= 1), times the error of r.
         const CoulombErrors e = coulomb_errors(q, n, W, mu, b.r, 1 / w);
         EXPECT_LE(e.cone, 1e-10) << "case " << c;
         EXPECT_LE(e.residual, 1e-10) << "case " << c;
+        worst_residual = std::max(worst_residual, e.residual);
       }
   }
   std::cout << "[ iterations ] isotropic W from rho 0.01/w and 1.9/w: adapted at most "
-            << worst_adapted << ", fixed at most " << worst_fixed << "\n";
+            << worst_adapted << ", fixed at most " << worst_fixed
+            << "; |r - radial return| at most " << worst_value << " P, residual at most "
+            << worst_residual << " P\n";
   EXPECT_LE(worst_adapted, 300);
 }
 
@@ -506,7 +514,10 @@ TEST(BipotentialIteration, SticksWithIllConditionedWAtFixedRho) {
 // coefficient of its direction, mu(theta) = (cos^2 / mu1^2 + sin^2 /
 // mu2^2)^(-1/2); in the plane of n and u_t it is a Coulomb contact of that
 // coefficient, whose bi-potential fixed point it is. Round-off as for the
-// isotropic radial return (a few more operations: the basis t1, t2).
+// isotropic radial return, with the test's own t1, t2: 32 eps of P. The
+// slip direction is known to eps |q| / |u_t| <= 2.2e-7 rad where
+// |u_t| > 1e-9 |q|; 1 + cos is half its square, 2.5e-14, so 1e-12 bounds the
+// alignment (and the other fixed-point errors, round-off sized).
 TEST(RadialReturnOrthotropic, EllipticCone) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -558,6 +569,7 @@ TEST(RadialReturnOrthotropic, EllipticCone) {
 // round-off; a zero coefficient holds nothing along its direction, the
 // other is limited alone; a friction direction along n takes some tangent
 // and still gives an impulse between the two coefficients' cones.
+// Round-off: both sides radial returns, 32 eps of P as above.
 TEST(RadialReturnOrthotropic, SpecialCoefficients) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -583,6 +595,7 @@ TEST(RadialReturnOrthotropic, SpecialCoefficients) {
     const Vec3 along = radial_return_orthotropic(q, n, m, 0.2, 0.6, -n);
     const Vec3 rt = along - along.dot(n) * n;
     EXPECT_LE(rt.norm(), 0.6 * rn * (1 + 32 * kEps)) << "case " << c;
+    // Slipping: shorter than the trial -m q_t by more than round-off.
     if (rt.norm() < m * (q - q.dot(n) * n).norm() * (1 - 1e-12)) {
       EXPECT_GE(rt.norm(), 0.2 * rn * (1 - 32 * kEps)) << "case " << c;
     }
@@ -596,7 +609,7 @@ TEST(RadialReturnOrthotropic, SpecialCoefficients) {
 // omega by I^-1 (R x p), so the contact's velocity by
 // C dV + d omega x R. W_body is symmetric positive semi-definite, and it
 // adds to what W held. Round-off: two 3 x 3 products and a sum, relative
-// to |W| |p|: 16 eps.
+// to |W_body| |p|: 16 eps; and W - before loses eps of |before|.
 TEST(RigidBodyFlexibility, VelocityChangeOfTheContactPoint) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
