@@ -29,7 +29,8 @@ class ContactColouring {
   // Starts a colouring of `contacts` contacts over resources 0 .. resources-1.
   void begin(int resources, int contacts);
   // Colours contact k (k increasing from one call to the next), which touches
-  // `resources` (distinct ids); returns its colour.
+  // `resources` (distinct ids, at most 1 + kMaxMasters: a slave and its
+  // masters); returns its colour.
   int add(int k, std::span<const int> resources);
   // Groups the coloured contacts by colour, in contact order within a colour
   // (contacts never added are in no colour).
