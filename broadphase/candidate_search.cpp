@@ -177,6 +177,15 @@ std::vector<Candidate> CandidateSearch::find(std::span<const BodyPair> pairs_in,
 
 std::vector<Candidate> CandidateSearch::find_slice(const BodyPair& pair, double margin,
                                                    std::size_t first, std::size_t last) const {
+  std::vector<Candidate> out;
+  SliceScratch scratch;
+  find_slice(pair, margin, first, last, out, scratch);
+  return out;
+}
+
+void CandidateSearch::find_slice(const BodyPair& pair, double margin, std::size_t first,
+                                 std::size_t last, std::vector<Candidate>& out,
+                                 SliceScratch& scratch) const {
   if (!(margin >= 0) || !std::isfinite(margin))
     throw std::invalid_argument("CandidateSearch: margin must be finite and >= 0");
   const int s = impl_->slot(pair.slave_body), m = impl_->slot(pair.master_body);
@@ -185,18 +194,22 @@ std::vector<Candidate> CandidateSearch::find_slice(const BodyPair& pair, double 
   for (const Body* b : {&slave, &master})
     if (!b->surface.facets.empty() && !b->tree)
       throw std::logic_error("CandidateSearch: body " + std::to_string(b->id) + " was never updated");
-  std::vector<Candidate> out;
-  if (!slave.tree || !master.tree) return out;
+  out.clear();
+  if (!slave.tree || !master.tree) return;
   const bool self = s == m;
+  // Two bodies whose boxes are further apart than the margin have no
+  // candidates: the two trees' root boxes tested directly (the exact boxes,
+  // where the manager's may be stale by ~2e-14 of the coordinates; a pair
+  // let through here is settled by the facet boxes below, so the candidates
+  // are those of find()). No FCL query, nothing allocated.
   if (!self) {
-    const std::vector<int> near = impl_->bodies_near(s, margin);
-    if (!std::binary_search(near.begin(), near.end(), m)) return out;
+    const Box& own = slave.tree->bounds();
+    const Eigen::Vector3d grow = Eigen::Vector3d::Constant(margin);
+    if (!overlaps(Box{own.lo - grow, own.hi + grow}, master.tree->bounds())) return;
   }
-  std::vector<int> stack, hits;
-  impl_->query_nodes(slave, master, self, margin, first, std::min(last, slave.nodes.size()), stack,
-                     hits, out);
+  impl_->query_nodes(slave, master, self, margin, first, std::min(last, slave.nodes.size()),
+                     scratch.stack, scratch.hits, out);
   std::sort(out.begin(), out.end());
-  return out;
 }
 
 const Surface& CandidateSearch::surface(int body) const {

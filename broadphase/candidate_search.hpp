@@ -68,6 +68,15 @@ class CandidateSearch {
   // query over threads and concatenate the slices in order. Same throws.
   std::vector<Candidate> find_slice(const BodyPair& pair, double margin, std::size_t first,
                                     std::size_t last) const;
+  // The same into `out` (cleared first), with the tree walk's buffers in
+  // `scratch`: both keep their capacity, so that a caller that keeps them
+  // from step to step allocates nothing once they have grown. One scratch
+  // per concurrent call.
+  struct SliceScratch {
+    std::vector<int> stack, hits;
+  };
+  void find_slice(const BodyPair& pair, double margin, std::size_t first, std::size_t last,
+                  std::vector<Candidate>& out, SliceScratch& scratch) const;
 
   const Surface& surface(int body) const;
   // The slave nodes of a body (surface_nodes of its surface).

@@ -206,8 +206,10 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     const std::size_t slices = (n_slaves + kSlice - 1) / kSlice;
     auto& parts = parts_;
     if (parts.size() < slices) parts.resize(slices);
+    if (slice_scratch_.size() < slices) slice_scratch_.resize(slices);
     tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
-      parts[i] = search_->find_slice(bp, margin_, i * kSlice, std::min(n_slaves, (i + 1) * kSlice));
+      search_->find_slice(bp, margin_, i * kSlice, std::min(n_slaves, (i + 1) * kSlice), parts[i],
+                          slice_scratch_[i]);
     });
     auto& cands = cands_;
     cands.clear();

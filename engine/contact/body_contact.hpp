@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "candidate.hpp"
+#include "candidate_search.hpp"
 #include "contact/contact_geometry.hpp"
 #include "contact/mortar.hpp"
 #include "model/boundary.hpp"
@@ -22,10 +23,6 @@
 #include "model/step_types.hpp"
 
 namespace impact {
-
-namespace broadphase {
-class CandidateSearch;
-}
 
 class BodyContactSearch {
  public:
@@ -87,6 +84,7 @@ class BodyContactSearch {
   // direction (per slice of slave nodes, and concatenated), the first
   // candidate of each slave node's group, and mortar_weights' arrays.
   std::vector<std::vector<broadphase::Candidate>> parts_;
+  std::vector<broadphase::CandidateSearch::SliceScratch> slice_scratch_;  // per slice
   std::vector<broadphase::Candidate> cands_;
   std::vector<std::size_t> group_;
   struct MortarScratch {  // one per thread

@@ -86,6 +86,20 @@ Simulation::Simulation(Model model, RunOptions options)
   energies_.scale = e0;
   result_.dt_min = std::numeric_limits<double>::infinity();
   result_.dt_max = 0;
+  // The most contacts a step can hold: one per slave node and pair (a body
+  // pair's two passes take both bodies' nodes), plus a ball's contacts on
+  // facets. Reserved once, so that the contact lists, and the contact
+  // stages' buffers sized from their capacity, do not grow while the run
+  // goes (the step allocates nothing once running; test_allocations).
+  std::size_t most = 0, most_penalty = 0;
+  for (const ContactPair& p : model_.contacts) {
+    std::size_t n = static_cast<std::size_t>(model_.bodies[p.a].node_count);
+    if (p.kind == ContactPair::Kind::bodies) n += static_cast<std::size_t>(model_.bodies[p.b].node_count);
+    if (p.kind == ContactPair::Kind::ball) n += p.ball_facets.size();
+    (p.penalty && p.kind == ContactPair::Kind::bodies ? most_penalty : most) += n;
+  }
+  contacts_.reserve(most);
+  penalty_contacts_.reserve(most_penalty);
 }
 
 Simulation::~Simulation() = default;

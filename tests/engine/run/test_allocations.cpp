@@ -4,8 +4,8 @@
 // call of step 10 to that of step 20, so whole steps, outputs included: a
 // history row every step) must make zero heap allocations. Scenes: a node
 // set against an analytic plane with friction, two deformable bodies with
-// friction (FCL candidates, two passes, mortar), penalty contact, and the
-// element families (hex8_full, tet4, quad4 axisymmetric). Allocations made
+// friction (FCL candidates, two passes, mortar), penalty contact, a rigid
+// ball, and the element families (hex8_full, tet4, quad4 axisymmetric J2). Allocations made
 // by TBB's scheduler do not go through operator new and are not seen.
 #include <gtest/gtest.h>
 
@@ -63,19 +63,32 @@ long allocations_in_steps(const std::string& name, const std::string& scene) {
   SceneDef def = load_scene(file.string(), {"output.frames=0", "output.history_interval=1.0e-12"});
   Simulation sim(build_model(def), RunOptions{.out_dir = (dir / "out").string(), .quiet = true});
   long during = -1;
+  int active_at_10 = 0, active_at_20 = 0;
+  // Active contacts of every pair (the penalty pairs' too).
+  auto active = [](const Simulation& s) {
+    int n = 0;
+    for (const ContactPair& p : s.model().contacts) n += p.active;
+    return n;
+  };
   sim.on_step = [&](const Simulation& s) {
     if (s.times().step == 10) {
+      active_at_10 = active(s);
       g_allocations = 0;
       g_counting = true;
     } else if (s.times().step == 20) {
       g_counting = false;
       during = g_allocations.load();
+      active_at_20 = active(s);
     }
   };
   const RunResult r = sim.run();
   g_counting = false;
   EXPECT_EQ(r.status, "completed") << r.diagnostic;
   EXPECT_GT(r.steps, 20) << "the scene must run past step 20";
+  // The window must see contact (a contact scene whose contacts come later
+  // would count nothing of the contact stages).
+  EXPECT_GT(active_at_10, 0) << name;
+  EXPECT_GT(active_at_20, 0) << name;
   std::error_code ec;
   fs::remove_all(dir, ec);
   return during;
@@ -143,6 +156,34 @@ TEST(Allocations, NoneInTheStepWithPenaltyContact) {
   std::string s = kBlockOnBlock;
   s.replace(s.find("friction: 0.2}"), 14, "friction: 0.2, method: penalty}");
   EXPECT_EQ(allocations_in_steps("penalty", s), 0);
+}
+
+// A rigid ball on a slab: the ball pair kind (the slab's nodes on the
+// sphere, the centre on the slab's facets), the lever arm in W.
+TEST(Allocations, NoneInTheStepOfARigidBallOnASlab) {
+  const char* ball = R"(
+end_time: 1.0e-5
+materials:
+  al: {model: elastic, density: 2700, young: 70.0e9, poisson: 0.3}
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: slab
+    type: deformable
+    material: al
+    mesh: {generate: box, size: [0.02, 0.02, 0.005], cells: [10, 10, 3], origin: [0, 0, 0]}
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0.0103, 0.0097, 0.0100001], radius: 0.005}}
+    initial_velocity: [1.0, 0.5, -20.0]
+    initial_angular_velocity: [0, 300, 100]
+contacts:
+  - {pair: [ball, slab], friction: 0.3}
+output:
+  probes:
+    - {body: ball, quantity: angular_velocity}
+)";
+  EXPECT_EQ(allocations_in_steps("ball", ball), 0);
 }
 
 TEST(Allocations, NoneInTheStepOfEachElementFamily) {
