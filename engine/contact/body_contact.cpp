@@ -430,6 +430,22 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
           entry.offsets = offsets;
         }
       });
+  // Every thread's buffers as large as the largest any thread needed: which
+  // thread meets the largest facet depends on timing, so without this a
+  // buffer could first grow on any later step (the step allocates nothing
+  // once running, test_allocations); with it they grow only when a facet
+  // needs more than any facet before it.
+  std::size_t most_facets = 0, most_masters = 0, most_offsets = 0;
+  for (const MortarScratch& sc : mortar_.scratch) {
+    most_facets = std::max(most_facets, sc.facets.capacity());
+    most_masters = std::max(most_masters, sc.masters.capacity());
+    most_offsets = std::max(most_offsets, sc.offsets.capacity());
+  }
+  for (MortarScratch& sc : mortar_.scratch) {
+    sc.facets.reserve(most_facets);
+    sc.masters.reserve(most_masters);
+    sc.offsets.reserve(most_offsets);
+  }
   // Each active slave's weights: kappa_j = sum_F int psi_s N_j / sum_F int psi_s.
   tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
     for (int g = r.begin(); g < r.end(); ++g) {
