@@ -391,7 +391,7 @@ TEST(BipotentialIteration, LeverArmClosedForms) {
 // more than the engine's budget of 2000, so this test gives 20000. With friction
 // every run that reports convergence must satisfy the Coulomb conditions in
 // velocity (normal and slip, 10 x 1e-7 V) and lie in the cone; how many do
-// is printed, not asserted (see DISABLED_SticksWithIllConditionedW).
+// is printed, not asserted (see AdaptiveRhoStallsOnSomeIllConditionedSticking).
 TEST(BipotentialIteration, IllConditionedW) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> sym(-1, 1);
@@ -461,20 +461,32 @@ std::vector<std::pair<Mat3, Vec3>> ill_conditioned_sticking(std::vector<Vec3>& n
   return cases;
 }
 
-// Known limit (not run: it fails). With the engine's adaptive rho and
-// budget (2000 iterations), 27 of these 200 sticking contacts at mu = 0.3
-// do not converge: rho grows on the slow axis until the fast one diverges,
-// shrinks, and cycles (the next test converges them all at a fixed rho).
-// The engine's W (a ball's lever arm, condition 3.5) is far from this.
-TEST(BipotentialIteration, DISABLED_SticksWithIllConditionedW) {
+// Known limit, measured: with the engine's adaptive rho and budget (2000
+// iterations), 27 of these 200 sticking contacts at mu = 0.3 do not
+// converge: rho grows on the slow axis until the fast one diverges, shrinks,
+// and cycles (the next test converges them all at a fixed rho). The engine's
+// W (a ball's lever arm, condition 3.5) is far from this; the solve reports
+// an unconverged contact (summary.json contact_unconverged_steps). Asserted:
+// no more than the 27 measured (more would be a regression of the adaptive
+// rule; fewer, an improvement to record here), and those that report
+// convergence are at r* (to 1e-8 |r*|, the next test's bound).
+TEST(BipotentialIteration, AdaptiveRhoStallsOnSomeIllConditionedSticking) {
   std::vector<Vec3> normals;
   const auto cases = ill_conditioned_sticking(normals);
+  int unconverged = 0;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const auto& [W, r_star] = cases[c];
     const BipotentialResult b =
         bipotential_iteration(-W * r_star, normals[c], W, 0.3, Vec3::Zero());
-    EXPECT_TRUE(b.converged) << "case " << c;
+    if (!b.converged) {
+      ++unconverged;
+      continue;
+    }
+    EXPECT_LE((b.r - r_star).norm(), 1e-8 * r_star.norm()) << "case " << c;
   }
+  std::cout << "[ iterations ] condition 100, sticking, adaptive rho: " << unconverged
+            << " of " << cases.size() << " unconverged in the engine's budget\n";
+  EXPECT_LE(unconverged, 27);
 }
 
 // The same contacts at a fixed rho = 1 / lambda_max converge, to r*: the
