@@ -7,7 +7,7 @@
 // prescribed. At t the exact pressure is
 //   p = E delta / H,  delta = v t, H = 10 mm (both blocks in series),
 // and with penalty springs of k_A = scale M / L per unit area (L the
-// slave's element depth, build_model.cpp) in series:
+// slave's element depth, setup/penalty_springs.cpp) in series:
 //   p = delta / (H / E + 1 / k_A).
 // The pressure is read per interface node from its contact force over its
 // tributary area int N_i dA, on both sides (the slave's nodes and the

@@ -1,4 +1,4 @@
-// The mortar integrals of engine/mortar.hpp: the dual basis's
+// The mortar integrals of engine/contact/mortar.hpp: the dual basis's
 // biorthogonality (matching facets give the node-to-node weights), the
 // patch identity sum_s int psi_s N_m = int N_m on non-matching grids (what
 // makes the contact patch test pass), coverage, and the facing rule.

@@ -1,5 +1,5 @@
 // The element stable step against the true largest frequency of single
-// distorted elements (engine/element_kernel.hpp, stable_length_*), and a run
+// distorted elements (engine/elements/element_kernel.hpp, stable_length_*), and a run
 // on a mesh that the face estimate alone would blow up.
 //
 // For one element with its lumped masses, K is built column by column by
@@ -328,7 +328,7 @@ namespace {
 // largest_eigenvalue_bound against Eigen's solver on random positive
 // semi-definite matrices (G = sum of 8 outer products, as in the kernels):
 // not below the eigenvalue by more than 1e-8 (the closed form's conditioning
-// at a double largest eigenvalue, engine/element_kernel.hpp), and within
+// at a double largest eigenvalue, engine/elements/element_kernel.hpp), and within
 // 1e-10 above it on these random ones (the interpolant's 2e-11 margin times
 // 2 p / lambda <= 2, plus 1e-13; the worst measured here is printed). Also
 // the interpolant of cos(acos(r) / 3) itself on a fine grid of r, against
