@@ -18,15 +18,14 @@ namespace {
 struct Body {
   int id = 0;
   Surface surface;
-  std::vector<int> nodes;                 // slave nodes, sorted
-  std::vector<Eigen::Vector3d> node_x;    // their positions at the last update
+  std::vector<int> nodes;               // slave nodes, sorted
+  std::vector<Eigen::Vector3d> node_x;  // their positions at the last update
   SelfContactFilter filter;
-  std::unique_ptr<FacetTree> tree;        // null until the first update (or no facets)
+  std::unique_ptr<FacetTree> tree;  // null until the first update (or no facets)
 };
 
 // Collects the bodies a query box overlaps in the manager.
-bool collect_body(fcl::CollisionObjectd* registered, fcl::CollisionObjectd* /*query*/,
-                  void* data) {
+bool collect_body(fcl::CollisionObjectd* registered, fcl::CollisionObjectd* /*query*/, void* data) {
   auto* out = static_cast<std::vector<int>*>(data);
   out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(registered->getUserData())));
   return false;  // keep going
@@ -193,7 +192,8 @@ void CandidateSearch::find_slice(const BodyPair& pair, double margin, std::size_
   const Body& master = impl_->bodies[m];
   for (const Body* b : {&slave, &master})
     if (!b->surface.facets.empty() && !b->tree)
-      throw std::logic_error("CandidateSearch: body " + std::to_string(b->id) + " was never updated");
+      throw std::logic_error("CandidateSearch: body " + std::to_string(b->id) +
+                             " was never updated");
   out.clear();
   if (!slave.tree || !master.tree) return;
   const bool self = s == m;

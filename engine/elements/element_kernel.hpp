@@ -8,15 +8,14 @@
 #include <cmath>
 #include <limits>
 
-#include "elements/hex8.hpp"
 #include "elements/compute_internal_forces.hpp"
+#include "elements/hex8.hpp"
 #include "model/model.hpp"
 
 namespace impact::kernel {
 
 constexpr int kChunk = 128;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 
 struct Coefficients {
   double c_lin = 0, c_quad = 0;
@@ -61,7 +60,8 @@ inline void update_material(const materials::Material& mat, ElementBatch& b, int
   materials::PointSpan pts{std::span<const Mat3>(b.F.data() + p0, n),
                            std::span<Vec6>(b.stress.data() + p0, n),
                            std::span<double>(b.wave_speed.data() + p0, n),
-                           std::span<double>(b.state.data() + ss * p0, ss * n), dt,
+                           std::span<double>(b.state.data() + ss * p0, ss * n),
+                           dt,
                            work ? std::span<const materials::PointWork>(work, n)
                                 : std::span<const materials::PointWork>()};
   materials::update(mat, pts);
@@ -143,10 +143,10 @@ inline double bulk_viscosity_and_step(double rho, double L, double c, double ev,
 // the element loop felt. Raised by 2e-11 to be an upper bound.
 inline double cos_third_acos_bound(double r) {
   static constexpr double kM[12] = {
-      0.7660444431275519,     0.24740906632031995,    -0.015509189053053278,
-      0.002466352997502604,   -0.0005041175435023539, 0.00011642333797109068,
-      -2.8950033708952105e-05, 7.5499831055185025e-06, -1.979265721985257e-06,
-      5.474111522592769e-07,  -2.0722215765545116e-07, 5.994715953268799e-08};
+      0.7660444431275519,      0.24740906632031995,     -0.015509189053053278,
+      0.002466352997502604,    -0.0005041175435023539,  0.00011642333797109068,
+      -2.8950033708952105e-05, 7.5499831055185025e-06,  -1.979265721985257e-06,
+      5.474111522592769e-07,   -2.0722215765545116e-07, 5.994715953268799e-08};
   const double u = std::sqrt(0.5 * (1 + r));
   const double x = 2 * u - 1, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
   const double p01 = kM[0] + kM[1] * x, p23 = kM[2] + kM[3] * x, p45 = kM[4] + kM[5] * x;
@@ -163,10 +163,10 @@ inline double cos_third_acos_bound(double r) {
 // r is not within round-off of -1 (the interpolant's margin, times 2 p). Where the largest
 // eigenvalue is double (a square-section brick) r = -1 and the round-off of
 // r enters under a square root: there it is within 1e-8, either side (the
-// same with acos from libm), which is nothing against a cfl below 1. Rejected: Newton on the characteristic polynomial from an upper
-// bound, which converges only linearly onto a double root (2% high after
-// three steps on a 1:1:1.35 brick); acos and cos from libm, which cost 3% of
-// the hex8 element loop where the interpolant costs a third of that.
+// same with acos from libm), which is nothing against a cfl below 1. Rejected: Newton on the
+// characteristic polynomial from an upper bound, which converges only linearly onto a double root
+// (2% high after three steps on a 1:1:1.35 brick); acos and cos from libm, which cost 3% of the
+// hex8 element loop where the interpolant costs a third of that.
 inline double largest_eigenvalue_bound(double a00, double a11, double a22, double a01, double a12,
                                        double a02) {
   const double q = (a00 + a11 + a22) / 3.0;
@@ -175,8 +175,8 @@ inline double largest_eigenvalue_bound(double a00, double a11, double a22, doubl
   if (!(p2 > 1e-28 * q * q)) return q * (1 + 1e-13);  // isotropic (a cube, a regular tet)
   const double p = std::sqrt(p2 / 6.0);
   // det((A - q I) / p) = det(A - q I) / p^3.
-  const double det = d0 * (d1 * d2 - a12 * a12) - a01 * (a01 * d2 - a12 * a02) +
-                     a02 * (a01 * a12 - d1 * a02);
+  const double det =
+      d0 * (d1 * d2 - a12 * a12) - a01 * (a01 * d2 - a12 * a02) + a02 * (a01 * a12 - d1 * a02);
   const double r = std::clamp(0.5 * det / (p * p * p), -1.0, 1.0);
   return (q + 2 * p * cos_third_acos_bound(r)) * (1 + 1e-13);
 }

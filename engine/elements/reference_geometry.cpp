@@ -37,7 +37,10 @@ void init_batch(Model& m, ElementBatch& b, double rho, std::vector<double>& mass
   // reads it before its update (the bulk viscosity, compute_internal_forces).
   b.wave_speed.assign(pts, materials::reference_wave_speed(m.materials[b.material]));
   b.state.assign(pts * materials::state_size(m.materials[b.material]), 0.0);
-  const int hg = b.points > 1 ? 0 : (b.type == ElementType::hex8 ? 12 : b.type == ElementType::quad4 ? 2 : 0);
+  const int hg = b.points > 1 ? 0
+                              : (b.type == ElementType::hex8    ? 12
+                                 : b.type == ElementType::quad4 ? 2
+                                                                : 0);
   b.hg_force.assign(static_cast<std::size_t>(n) * hg, 0.0);
   b.dt_element.assign(n, 0.0);
   if (b.points > 1)
@@ -134,7 +137,6 @@ void init_batch(Model& m, ElementBatch& b, double rho, std::vector<double>& mass
 }
 
 }  // namespace
-
 
 void init_reference(Model& m) {
   const int nodes = m.state.size();

@@ -9,9 +9,9 @@ namespace impact {
 
 using Vec3 = Eigen::Vector3d;
 
-// A facet's outward area vector at its centre (the orientations of contact_geometry.hpp): a segment's (t.y, -t.x) (its length; per unit
-// depth), a triangle's and a quad's by the right-hand rule on the corner loop
-// (the quad's from its diagonals).
+// A facet's outward area vector at its centre (the orientations of contact_geometry.hpp): a
+// segment's (t.y, -t.x) (its length; per unit depth), a triangle's and a quad's by the right-hand
+// rule on the corner loop (the quad's from its diagonals).
 inline Vec3 facet_area_vector(const Vec3* c, int n) {
   if (n == 2) {
     const Vec3 t = c[1] - c[0];

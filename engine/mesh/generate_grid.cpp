@@ -1,6 +1,4 @@
 // Structured grids: box (hex8, tet4) and rectangle (quad4, tri3).
-#include "mesh/generator_support.hpp"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -10,6 +8,8 @@
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "mesh/generator_support.hpp"
 
 namespace impact::generators {
 namespace {
@@ -33,9 +33,7 @@ std::vector<int> grid_face(const std::array<int, 3>& n, int dir, bool hi, Index 
 
 // Coordinate of grid line i of n over [o, o + l]; i / n is exactly 1 at
 // i = n, so the last line is exactly at o + l.
-double grid_line(double o, double l, int i, int n) {
-  return o + l * (static_cast<double>(i) / n);
-}
+double grid_line(double o, double l, int i, int n) { return o + l * (static_cast<double>(i) / n); }
 
 }  // namespace
 
@@ -196,8 +194,9 @@ Mesh make_rectangle(const MeshDef& def, ElementType type) {
   mesh.connectivity.reserve(4 * static_cast<std::size_t>(n[0]) * n[1]);
   for (int j = 0; j < n[1]; ++j) {
     for (int i = 0; i < n[0]; ++i) {
-      mesh.connectivity.insert(mesh.connectivity.end(), {index(i, j, 0), index(i + 1, j, 0),
-                                                         index(i + 1, j + 1, 0), index(i, j + 1, 0)});
+      mesh.connectivity.insert(
+          mesh.connectivity.end(),
+          {index(i, j, 0), index(i + 1, j, 0), index(i + 1, j + 1, 0), index(i, j + 1, 0)});
     }
   }
   const char* names[2][2] = {{"xmin", "xmax"}, {"ymin", "ymax"}};

@@ -1,6 +1,4 @@
 // O-grids: disc (quad4, tri3; half: a meridian section) and cylinder (hex8).
-#include "mesh/generator_support.hpp"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -10,6 +8,8 @@
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "mesh/generator_support.hpp"
 
 namespace impact::generators {
 namespace {
@@ -23,10 +23,14 @@ struct Section {
 
 Vec2 rotate_quarter(const Vec2& p, int q) {
   switch (q & 3) {
-    case 1: return Vec2(-p.y(), p.x());
-    case 2: return Vec2(-p.x(), -p.y());
-    case 3: return Vec2(p.y(), -p.x());
-    default: return p;
+    case 1:
+      return Vec2(-p.y(), p.x());
+    case 2:
+      return Vec2(-p.x(), -p.y());
+    case 3:
+      return Vec2(p.y(), -p.x());
+    default:
+      return p;
   }
 }
 
@@ -71,17 +75,17 @@ Section make_ogrid(double R, int nr) {
         const double fu = 0.5 * (1 + u), fv = 0.5 * (1 + v);
         const Vec2 east = side(v), north = rotate_quarter(side(-u), 1);
         const Vec2 west = rotate_quarter(side(-v), 2), south = rotate_quarter(side(u), 3);
-        const Vec2 x = (1 - fu) * west + fu * east + (1 - fv) * south + fv * north -
-                       ((1 - fu) * (1 - fv) * c00 + fu * (1 - fv) * c10 + (1 - fu) * fv * c01 +
-                        fu * fv * c11);
+        const Vec2 x =
+            (1 - fu) * west + fu * east + (1 - fv) * south + fv * north -
+            ((1 - fu) * (1 - fv) * c00 + fu * (1 - fv) * c10 + (1 - fu) * fv * c01 + fu * fv * c11);
         id[i + w * j] = add(x, i == 0 || j == 0 || i == w - 1 || j == w - 1, false);
       }
     }
     // (i, j) (i+1, j) (i+1, j+1) (i, j+1): counter-clockwise.
     for (int j = 0; j < 2 * k; ++j) {
       for (int i = 0; i < 2 * k; ++i) {
-        sec.quads.push_back({id[i + w * j], id[i + 1 + w * j], id[i + 1 + w * (j + 1)],
-                             id[i + w * (j + 1)]});
+        sec.quads.push_back(
+            {id[i + w * j], id[i + 1 + w * j], id[i + 1 + w * (j + 1)], id[i + w * (j + 1)]});
       }
     }
   }
@@ -100,8 +104,8 @@ Section make_ogrid(double R, int nr) {
     // (l, j) (l+1, j) (l+1, j+1) (l, j+1) is counter-clockwise.
     for (int l = 0; l < m; ++l) {
       for (int j = 0; j < 2 * k; ++j) {
-        sec.quads.push_back({id[j + w * l], id[j + w * (l + 1)], id[j + 1 + w * (l + 1)],
-                             id[j + 1 + w * l]});
+        sec.quads.push_back(
+            {id[j + w * l], id[j + w * (l + 1)], id[j + 1 + w * (l + 1)], id[j + 1 + w * l]});
       }
     }
   }
@@ -170,7 +174,8 @@ Mesh make_disc(const MeshDef& def, ElementType type) {
     mesh.nodes.emplace_back(def.origin.x() + p.x(), def.origin.y() + p.y(), 0.0);
   }
   mesh.connectivity.reserve(4 * sec.quads.size());
-  for (const auto& q : sec.quads) mesh.connectivity.insert(mesh.connectivity.end(), q.begin(), q.end());
+  for (const auto& q : sec.quads)
+    mesh.connectivity.insert(mesh.connectivity.end(), q.begin(), q.end());
   mesh.node_groups["surface"] = sec.rim;
   if (def.half) {
     std::vector<int>& axis = mesh.node_groups["axis"];

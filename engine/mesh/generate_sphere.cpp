@@ -1,6 +1,4 @@
 // The cubed-sphere O-grid (hex8, tet4).
-#include "mesh/generator_support.hpp"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -10,6 +8,8 @@
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "mesh/generator_support.hpp"
 
 namespace impact::generators {
 
@@ -170,12 +170,18 @@ Mesh make_sphere(const MeshDef& def, ElementType type) {
   // Frusta: the +x one's points c = (1, t1, t2), rotated to each face.
   const auto rotate = [](const Vec3& p, int face) -> Vec3 {
     switch (face) {
-      case 1: return Vec3(-p.y(), p.x(), p.z());   // +y: a quarter turn about z
-      case 2: return Vec3(-p.x(), -p.y(), p.z());  // -x: a half turn about z
-      case 3: return Vec3(p.y(), -p.x(), p.z());   // -y
-      case 4: return Vec3(-p.z(), p.y(), p.x());   // +z: a quarter turn about y
-      case 5: return Vec3(p.z(), p.y(), -p.x());   // -z
-      default: return p;                            // +x
+      case 1:
+        return Vec3(-p.y(), p.x(), p.z());  // +y: a quarter turn about z
+      case 2:
+        return Vec3(-p.x(), -p.y(), p.z());  // -x: a half turn about z
+      case 3:
+        return Vec3(p.y(), -p.x(), p.z());  // -y
+      case 4:
+        return Vec3(-p.z(), p.y(), p.x());  // +z: a quarter turn about y
+      case 5:
+        return Vec3(p.z(), p.y(), -p.x());  // -z
+      default:
+        return p;  // +x
     }
   };
   const int layer = m + 1;

@@ -23,19 +23,27 @@ enum class ElementType { hex8, quad4, tet4, tri3 };
 
 inline int nodes_per_element(ElementType t) {
   switch (t) {
-    case ElementType::hex8: return 8;
-    case ElementType::quad4: return 4;
-    case ElementType::tet4: return 4;
-    case ElementType::tri3: return 3;
+    case ElementType::hex8:
+      return 8;
+    case ElementType::quad4:
+      return 4;
+    case ElementType::tet4:
+      return 4;
+    case ElementType::tri3:
+      return 3;
   }
   return 0;
 }
 inline const char* element_name(ElementType t) {
   switch (t) {
-    case ElementType::hex8: return "hex8";
-    case ElementType::quad4: return "quad4";
-    case ElementType::tet4: return "tet4";
-    case ElementType::tri3: return "tri3";
+    case ElementType::hex8:
+      return "hex8";
+    case ElementType::quad4:
+      return "quad4";
+    case ElementType::tet4:
+      return "tet4";
+    case ElementType::tri3:
+      return "tri3";
   }
   return "?";
 }

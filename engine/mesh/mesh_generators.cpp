@@ -72,11 +72,12 @@ Mesh generate_mesh(const MeshDef& def, ElementType type) {
   if (def.generate == "disc") return generators::make_disc(def, type);
   if (def.generate == "sphere") return generators::make_sphere(def, type);
   if (def.generate == "rod") {
-    generators::fail(def, "generator '" + def.generate +
-                  "' is not available yet (available: box, rectangle, cylinder, disc, sphere)");
+    generators::fail(
+        def, "generator '" + def.generate +
+                 "' is not available yet (available: box, rectangle, cylinder, disc, sphere)");
   }
   generators::fail(def, "unknown generator '" + def.generate +
-                "' (available: box, rectangle, cylinder, disc, sphere)");
+                            "' (available: box, rectangle, cylinder, disc, sphere)");
 }
 
 }  // namespace impact

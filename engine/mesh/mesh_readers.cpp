@@ -127,8 +127,8 @@ Mesh select_mesh(const MeshFile& file, ElementType type, const std::vector<std::
   if (*families.begin() != want) {
     const CellFamily has = *families.begin();
     fail(std::string(blocks.empty() ? "the file holds " : "the blocks chosen hold ") +
-         cell_family_name(has) + " elements but the body's element is " +
-         element_name(type) + "; the file has " + describe_blocks(file));
+         cell_family_name(has) + " elements but the body's element is " + element_name(type) +
+         "; the file has " + describe_blocks(file));
   }
 
   // Nodes the elements use, in file order.

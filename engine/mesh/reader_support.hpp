@@ -47,7 +47,7 @@ struct BlockSet {
 };
 
 inline void add_to_group(std::map<std::string, std::vector<int>>& groups, const std::string& name,
-                  const std::vector<int>& nodes) {
+                         const std::vector<int>& nodes) {
   std::vector<int>& g = groups[name];
   g.insert(g.end(), nodes.begin(), nodes.end());
 }
@@ -60,8 +60,9 @@ inline void sort_groups(std::map<std::string, std::vector<int>>& groups) {
 }
 
 // "24 elements of Gmsh type 6 (6-node prism) and 3 ... are not supported"
-inline std::string unsupported_message(const std::map<int, std::pair<std::int64_t, std::string>>& found,
-                                const std::string& noun, const std::string& kind) {
+inline std::string unsupported_message(
+    const std::map<int, std::pair<std::int64_t, std::string>>& found, const std::string& noun,
+    const std::string& kind) {
   std::string s;
   int i = 0;
   for (const auto& [type, count_name] : found) {
@@ -138,7 +139,7 @@ inline Vec3 extent(const Vec3* x, std::size_t n) {
 // `node_noun` and `cell_noun` name the file's numbering in messages
 // ("Gmsh node" / "Gmsh element", "VTK point" / "VTK cell").
 inline void check_and_orient(MeshFile& file, const SourceRef& where, const std::string& node_noun,
-                      const std::string& cell_noun) {
+                             const std::string& cell_noun) {
   const std::string& path = file.path;
   if (file.dimension == 2 && !file.nodes.empty()) {
     // Tolerance relative to the mesh's in-plane size: a z of 1e-9 of it is

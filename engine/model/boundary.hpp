@@ -13,10 +13,14 @@ namespace impact {
 // The broadphase's name of a mesh's element topology (for its boundary).
 inline broadphase::VolumeType boundary_type(ElementType t) {
   switch (t) {
-    case ElementType::hex8: return broadphase::VolumeType::hex8;
-    case ElementType::quad4: return broadphase::VolumeType::quad4;
-    case ElementType::tet4: return broadphase::VolumeType::tet4;
-    case ElementType::tri3: return broadphase::VolumeType::tri3;
+    case ElementType::hex8:
+      return broadphase::VolumeType::hex8;
+    case ElementType::quad4:
+      return broadphase::VolumeType::quad4;
+    case ElementType::tet4:
+      return broadphase::VolumeType::tet4;
+    case ElementType::tri3:
+      return broadphase::VolumeType::tri3;
   }
   return broadphase::VolumeType::hex8;
 }

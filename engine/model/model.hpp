@@ -25,13 +25,13 @@ using Vec6 = materials::Vec6;
 
 // Hot nodal data, touched every step. Three components always (2D keeps z = 0).
 struct NodalState {
-  std::vector<Vec3> x;        // current position x^n
-  std::vector<Vec3> v;        // velocity v^{n-1/2} before the step, v^{n+1/2} after
-  std::vector<Vec3> v_old;    // v^{n-1/2}, kept through the step
-  std::vector<Vec3> v_star;   // predicted velocity before contact
-  std::vector<Vec3> f_int;    // internal force (stress + bulk viscosity) at x^n
-  std::vector<Vec3> f_hg;     // hourglass force at x^n
-  std::vector<Vec3> f_ext;    // external force: gravity, loads, constraint reactions
+  std::vector<Vec3> x;          // current position x^n
+  std::vector<Vec3> v;          // velocity v^{n-1/2} before the step, v^{n+1/2} after
+  std::vector<Vec3> v_old;      // v^{n-1/2}, kept through the step
+  std::vector<Vec3> v_star;     // predicted velocity before contact
+  std::vector<Vec3> f_int;      // internal force (stress + bulk viscosity) at x^n
+  std::vector<Vec3> f_hg;       // hourglass force at x^n
+  std::vector<Vec3> f_ext;      // external force: gravity, loads, constraint reactions
   std::vector<Vec3> f_contact;  // contact force (impulse / dt), output and probes
   // Its normal and tangential parts and the velocity of the surface it came
   // from, now and at the previous step, for the trapezoidal contact work.
@@ -48,8 +48,8 @@ struct NodalState {
 
 // Cold nodal data.
 struct NodalInfo {
-  std::vector<Vec3> X;       // reference position
-  std::vector<int> body;     // owning body
+  std::vector<Vec3> X;    // reference position
+  std::vector<int> body;  // owning body
   // Per component: 0 free, 1 fixed, 2 prescribed velocity (value in prescribed).
   std::vector<std::array<std::uint8_t, 3>> constraint;
   std::vector<Vec3> prescribed;
@@ -67,12 +67,12 @@ struct ElementBatch {
   int body = 0;
   int material = 0;
   HourglassDef hourglass;
-  int npe = 8;                      // nodes per element
-  int points = 1;                   // integration points per element (8 for hex8_full)
-  std::vector<int> conn;            // global node ids, npe per element
-  std::vector<double> grad0;        // reference uniform gradient, dim*npe per element (b_aI, a major)
-  std::vector<double> volume0;      // reference volume (2D: area x thickness or 2 pi r A)
-  std::vector<double> radius0;      // axisymmetric: reference centroid radius
+  int npe = 8;                  // nodes per element
+  int points = 1;               // integration points per element (8 for hex8_full)
+  std::vector<int> conn;        // global node ids, npe per element
+  std::vector<double> grad0;    // reference uniform gradient, dim*npe per element (b_aI, a major)
+  std::vector<double> volume0;  // reference volume (2D: area x thickness or 2 pi r A)
+  std::vector<double> radius0;  // axisymmetric: reference centroid radius
   // Stable-step mass factor k_e = V0 / min_I w_I (w_I the element's lumped
   // mass weight of corner I; 8 for a parallelepiped hex, 4 for a tet). See
   // stable_length() in compute_internal_forces.cpp.
@@ -82,21 +82,22 @@ struct ElementBatch {
   std::vector<double> point_ref;
   // Per integration point (element e, point q at e * points + q).
   std::vector<Mat3> F;
-  std::vector<Vec6> stress;         // Cauchy stress, material part (no bulk viscosity)
-  std::vector<double> state;        // material history, state_size per point
+  std::vector<Vec6> stress;   // Cauchy stress, material part (no bulk viscosity)
+  std::vector<double> state;  // material history, state_size per point
   std::vector<double> wave_speed;
   // Per element.
-  std::vector<double> hg_force;     // stiffness hourglass generalised forces (12 hex8, 2 quad4)
-  std::vector<double> dt_element;   // stable step of each element
-  bool rigid = false;               // a rigid body's mesh: no forces, no step (shape and mass only)
-  std::size_t corner_offset = 0;    // first slot of this batch in the corner arrays
+  std::vector<double> hg_force;    // stiffness hourglass generalised forces (12 hex8, 2 quad4)
+  std::vector<double> dt_element;  // stable step of each element
+  bool rigid = false;              // a rigid body's mesh: no forces, no step (shape and mass only)
+  std::size_t corner_offset = 0;   // first slot of this batch in the corner arrays
 
   int size() const { return static_cast<int>(conn.size()) / npe; }
   // The scene's name of the element: hex8, hex8_full, quad4, tet4, tri3.
   const char* element_label() const { return points == 8 ? "hex8_full" : element_name(type); }
   // Reference volume weight of point q of element e (1-point: the element's volume0).
   double point_weight(int e, int q) const {
-    return points == 1 ? volume0[e] : point_ref[10 * (static_cast<std::size_t>(e) * points + q) + 9];
+    return points == 1 ? volume0[e]
+                       : point_ref[10 * (static_cast<std::size_t>(e) * points + q) + 9];
   }
 };
 
@@ -107,9 +108,12 @@ enum class BodyType { deformable, rigid, surface };
 // The scene's name of a body type (messages, `impact check`).
 inline const char* body_type_name(BodyType t) {
   switch (t) {
-    case BodyType::deformable: return "deformable";
-    case BodyType::rigid: return "rigid";
-    case BodyType::surface: return "surface";
+    case BodyType::deformable:
+      return "deformable";
+    case BodyType::rigid:
+      return "rigid";
+    case BodyType::surface:
+      return "surface";
   }
   return "deformable";
 }
@@ -119,7 +123,7 @@ struct Body {
   BodyType type = BodyType::deformable;
   int first_node = 0, node_count = 0;
   std::vector<int> batches;
-  int def_index = 0;      // index in SceneDef::bodies
+  int def_index = 0;  // index in SceneDef::bodies
   // Analytic surface (type == surface); a moving one translates at `velocity`
   // (surface.offset = velocity * t).
   AnalyticSurface surface;
@@ -143,11 +147,11 @@ struct RigidBody {
   Mat3 inertia0 = Mat3::Identity();  // about the centre, in the reference orientation
   Vec3 centre = Vec3::Zero();
   Mat3 rotation = Mat3::Identity();
-  Vec3 velocity = Vec3::Zero();      // V^{n+1/2} after the step's solve
-  Vec3 momentum = Vec3::Zero();      // angular momentum L^{n+1/2} about the centre
-  Vec3 omega = Vec3::Zero();         // omega^{n+1/2}
+  Vec3 velocity = Vec3::Zero();  // V^{n+1/2} after the step's solve
+  Vec3 momentum = Vec3::Zero();  // angular momentum L^{n+1/2} about the centre
+  Vec3 omega = Vec3::Zero();     // omega^{n+1/2}
   Vec3 velocity_old = Vec3::Zero(), omega_old = Vec3::Zero();  // ^{n-1/2}
-  std::vector<Vec3> r0;              // node offsets from the centre, reference orientation
+  std::vector<Vec3> r0;  // node offsets from the centre, reference orientation
   // A ball's contact torque about its centre at t^n and t^{n-1} (its node
   // is the centre, so the nodal force has no lever arm; account_energy adds
   // this torque's work). Zero for a mesh body.
@@ -155,7 +159,8 @@ struct RigidBody {
   Mat3 inverse_inertia() const { return rotation * inertia0.inverse() * rotation.transpose(); }
   // 1/2 M |V|^2 + 1/2 omega . (R I0 R^T) omega, for a velocity and spin of it.
   double kinetic_energy(const Vec3& V, const Vec3& w) const {
-    return 0.5 * mass * V.squaredNorm() + 0.5 * w.dot(rotation * inertia0 * rotation.transpose() * w);
+    return 0.5 * mass * V.squaredNorm() +
+           0.5 * w.dot(rotation * inertia0 * rotation.transpose() * w);
   }
   // 1/2 M Va . Vb + 1/2 wa . I wb (the balance's product form, account_energy.cpp).
   double kinetic_energy_product(const Vec3& Va, const Vec3& Vb, const Vec3& wa,
@@ -176,7 +181,7 @@ struct ContactPair {
   std::vector<std::array<int, 4>> ball_facets;
   int a = 0;
   int b = 0;
-  double mu = 0;          // Coulomb coefficient (mu1 when orthotropic)
+  double mu = 0;  // Coulomb coefficient (mu1 when orthotropic)
   bool orthotropic = false;
   double mu2 = 0;
   Vec3 friction_direction = Vec3::UnitX();  // the mu1 direction
@@ -195,7 +200,7 @@ struct ContactPair {
     }
   };
   PenaltySprings springs_a, springs_b;
-  std::string name;       // "A~B"
+  std::string name;  // "A~B"
   // Per step, for probes: summed normal and tangential force (N).
   double normal_force = 0;
   Vec3 tangential_force = Vec3::Zero();
@@ -205,11 +210,21 @@ struct ContactPair {
 // One history probe (SCENE.md "Outputs"), resolved to indices: a body
 // probe's body, a pair probe's contact pair.
 struct Probe {
-  enum class Quantity { bbox, velocity, angular_velocity, position, energy, normal_force, tangential_force };
+  enum class Quantity {
+    bbox,
+    velocity,
+    angular_velocity,
+    position,
+    energy,
+    normal_force,
+    tangential_force
+  };
   Quantity quantity = Quantity::bbox;
   int body = -1;  // body probes
   int pair = -1;  // pair probes (index in Model::contacts)
-  bool on_pair() const { return quantity == Quantity::normal_force || quantity == Quantity::tangential_force; }
+  bool on_pair() const {
+    return quantity == Quantity::normal_force || quantity == Quantity::tangential_force;
+  }
 };
 
 struct Model {
@@ -222,9 +237,9 @@ struct Model {
   std::vector<ElementBatch> batches;
   std::vector<Body> bodies;
   std::vector<ContactPair> contacts;
-  std::vector<RigidBody> rigid;      // the free rigid bodies
-  std::vector<Probe> probes;         // output.probes, in the scene's order
-  std::vector<int> rigid_of_node;    // per node: its index in `rigid`, or -1
+  std::vector<RigidBody> rigid;    // the free rigid bodies
+  std::vector<Probe> probes;       // output.probes, in the scene's order
+  std::vector<int> rigid_of_node;  // per node: its index in `rigid`, or -1
   Vec3 gravity = Vec3::Zero();
 
   // The impulses of the last step's coupled contacts, by (pair, slave node),

@@ -55,9 +55,9 @@ struct ContactPoint {
 // What one contact solve did (solve_contacts).
 struct ContactStats {
   int active = 0;
-  int sweeps = 0;          // Gauss-Seidel sweeps of the coupled contacts
-  double residual = 0;     // largest impulse change of the last sweep, relative
-  bool converged = true;   // false: the sweep budget ran out (reported)
+  int sweeps = 0;         // Gauss-Seidel sweeps of the coupled contacts
+  double residual = 0;    // largest impulse change of the last sweep, relative
+  bool converged = true;  // false: the sweep budget ran out (reported)
 };
 
 // The first steps of a run that starts from rest have energies of
@@ -67,9 +67,9 @@ inline constexpr long kEnergyGraceSteps = 20;
 
 struct Energies {
   double kinetic = 0, internal = 0, hourglass = 0, contact_work = 0, friction = 0, external = 0;
-  double external_nodal = 0;  // work of f_ext (gravity, reactions) on the nodes
-  double initial = 0;   // E_0
-  double scale = 0;     // max over the run of E_kin, E_int, |W_ext|, E_0
+  double external_nodal = 0;            // work of f_ext (gravity, reactions) on the nodes
+  double initial = 0;                   // E_0
+  double scale = 0;                     // max over the run of E_kin, E_int, |W_ext|, E_0
   double error = 0, max_abs_error = 0;  // max over the steps after kEnergyGraceSteps
   std::vector<double> body_kinetic, body_internal;
 };
@@ -92,8 +92,8 @@ inline Vec3 velocity_at_n(const NodalState& s, const StepTimes& st, int i) {
 struct StepProfile {
   static constexpr int kStages = 8;
   static constexpr std::array<const char*, kStages> kNames{
-      "compute_internal_forces", "apply_loads",       "predict_velocities", "detect_contacts",
-      "solve_contacts",          "account_energy",    "write_outputs",      "advance_positions"};
+      "compute_internal_forces", "apply_loads",    "predict_velocities", "detect_contacts",
+      "solve_contacts",          "account_energy", "write_outputs",      "advance_positions"};
   std::array<double, kStages> seconds{};
 };
 

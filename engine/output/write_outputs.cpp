@@ -17,18 +17,23 @@ namespace fs = std::filesystem;
 // VTK_HEXAHEDRON 12, VTK_QUAD 9, VTK_TETRA 10, VTK_TRIANGLE 5.
 int vtk_cell_type(ElementType t) {
   switch (t) {
-    case ElementType::hex8: return 12;
-    case ElementType::quad4: return 9;
-    case ElementType::tet4: return 10;
-    case ElementType::tri3: return 5;
+    case ElementType::hex8:
+      return 12;
+    case ElementType::quad4:
+      return 9;
+    case ElementType::tet4:
+      return 10;
+    case ElementType::tri3:
+      return 5;
   }
   return 0;
 }
 
 // The frame fields of SCENE.md, one bit each (resolved once from
 // output.fields in the constructor).
-constexpr const char* kFrameFields[] = {"displacement", "velocity",       "contact_force", "stress",
-                                        "von_mises",    "plastic_strain", "pressure",      "temperature"};
+constexpr const char* kFrameFields[] = {"displacement", "velocity",   "contact_force",
+                                        "stress",       "von_mises",  "plastic_strain",
+                                        "pressure",     "temperature"};
 unsigned field_bit(const char* name) {
   for (unsigned k = 0; k < std::size(kFrameFields); ++k)
     if (std::strcmp(kFrameFields[k], name) == 0) return 1u << k;
@@ -44,9 +49,10 @@ double von_mises(const Vec6& s) {
 }  // namespace
 
 std::vector<std::string> history_columns(const Model& m) {
-  std::vector<std::string> cols{"time",    "step",        "dt",           "kinetic",
-                                "internal", "hourglass",  "contact_work", "friction_dissipation",
-                                "external_work", "energy_error"};
+  std::vector<std::string> cols{
+      "time",          "step",        "dt",           "kinetic",
+      "internal",      "hourglass",   "contact_work", "friction_dissipation",
+      "external_work", "energy_error"};
   using Q = Probe::Quantity;
   for (std::size_t k = 0; k < m.probes.size(); ++k) {
     const Probe& p = m.probes[k];
@@ -55,7 +61,8 @@ std::vector<std::string> history_columns(const Model& m) {
     const std::string pair = d.pair_a + "~" + d.pair_b;
     switch (p.quantity) {
       case Q::bbox:
-        for (const char* s : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) cols.push_back(b + "." + s);
+        for (const char* s : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
+          cols.push_back(b + "." + s);
         break;
       case Q::velocity:
         for (const char* s : {"vx", "vy", "vz"}) cols.push_back(b + "." + s);
@@ -69,8 +76,12 @@ std::vector<std::string> history_columns(const Model& m) {
       case Q::energy:
         for (const char* s : {"kinetic", "internal"}) cols.push_back(b + "." + s);
         break;
-      case Q::normal_force: cols.push_back(pair + ".fn"); break;
-      case Q::tangential_force: cols.push_back(pair + ".ft"); break;
+      case Q::normal_force:
+        cols.push_back(pair + ".fn");
+        break;
+      case Q::tangential_force:
+        cols.push_back(pair + ".ft");
+        break;
     }
   }
   return cols;
@@ -102,8 +113,8 @@ void OutputWriter::write(const StepView& sim, bool final) {
     while (rows_ * interval_ <= t + slack) ++rows_;
   }
   if (frames_total_ > 0) {
-    const double next = frames_total_ == 1 ? end_time_
-                                           : end_time_ * frames_written_ / (frames_total_ - 1);
+    const double next =
+        frames_total_ == 1 ? end_time_ : end_time_ * frames_written_ / (frames_total_ - 1);
     if (frames_written_ < frames_total_ && (final || t + slack >= next)) frame(sim);
   }
   if (!quiet_) progress(sim);

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "output/frame_writer.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
+#include "output/frame_writer.hpp"
 
 namespace impact {
 
@@ -53,7 +53,8 @@ class OutputWriter {
   long rows_ = 0;
   int frames_total_, frames_written_ = 0;
   unsigned fields_ = 0;
-  std::string row_;  // the history row being written (keeps its capacity)  // output.fields, one bit each (write_outputs.cpp)
+  std::string row_;  // the history row being written (keeps its capacity)  // output.fields, one
+                     // bit each (write_outputs.cpp)
   std::chrono::steady_clock::time_point start_, last_progress_;
   bool progress_shown_ = false;
 };

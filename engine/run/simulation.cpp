@@ -46,7 +46,8 @@ Simulation::Simulation(Model model, RunOptions options)
     auto lightest = [&](int body) {
       double w = 0;
       const Body& b = model_.bodies[body];
-      for (int j = 0; j < b.node_count; ++j) w = std::max(w, model_.state.inv_mass[b.first_node + j]);
+      for (int j = 0; j < b.node_count; ++j)
+        w = std::max(w, model_.state.inv_mass[b.first_node + j]);
       return w;
     };
     for (int side = 0; side < (bodies ? 2 : 1); ++side) {
@@ -61,25 +62,27 @@ Simulation::Simulation(Model model, RunOptions options)
   }
   const auto& ts = model_.def.time_step;
   if (check_.inverted_batch >= 0)
-    throw SceneError(model_.def.file + ": " + where_element(model_, check_.inverted_batch,
-                                                            check_.inverted_element) +
+    throw SceneError(model_.def.file + ": " +
+                     where_element(model_, check_.inverted_batch, check_.inverted_element) +
                      " is inverted in the initial mesh");
   // Only rigid bodies and surfaces: no element limits the step, the scene gives it.
   if (std::isinf(check_.dt_min) && check_.dt_min > 0 && !ts.fixed)
-    throw SceneError(ts.fixed_where.line > 0 ? ts.fixed_where : SourceRef{model_.def.file, 0, "time_step"},
-                     "no deformable body limits the step: give time_step.fixed");
-  if (!(check_.dt_min > 0))
-    throw SceneError(model_.def.file + ": no element gives a stable step");
+    throw SceneError(
+        ts.fixed_where.line > 0 ? ts.fixed_where : SourceRef{model_.def.file, 0, "time_step"},
+        "no deformable body limits the step: give time_step.fixed");
+  if (!(check_.dt_min > 0)) throw SceneError(model_.def.file + ": no element gives a stable step");
   if (ts.fixed && *ts.fixed > stable_step() && !ts.allow_unstable) {
-    throw SceneError(ts.fixed_where, "fixed step " + fmt(*ts.fixed) + " s exceeds the stable step " +
-                            fmt(stable_step()) + " s (" +
-                            where_element(model_, check_.dt_batch, check_.dt_element) +
-                            "); set time_step.allow_unstable: true to run it anyway");
+    throw SceneError(ts.fixed_where, "fixed step " + fmt(*ts.fixed) +
+                                         " s exceeds the stable step " + fmt(stable_step()) +
+                                         " s (" +
+                                         where_element(model_, check_.dt_batch, check_.dt_element) +
+                                         "); set time_step.allow_unstable: true to run it anyway");
   }
   dt_initial_ = choose_step();
   double e0 = 0;
   for (int i = 0; i < model_.state.size(); ++i)
-    if (model_.rigid_of_node[i] < 0) e0 += 0.5 * model_.state.mass[i] * model_.state.v[i].squaredNorm();
+    if (model_.rigid_of_node[i] < 0)
+      e0 += 0.5 * model_.state.mass[i] * model_.state.v[i].squaredNorm();
   for (const RigidBody& rb : model_.rigid)  // its own mass and inertia (account_energy.cpp)
     e0 += rb.kinetic_energy(rb.velocity, rb.omega);
   energies_.initial = e0;
@@ -94,7 +97,8 @@ Simulation::Simulation(Model model, RunOptions options)
   std::size_t most = 0, most_penalty = 0;
   for (const ContactPair& p : model_.contacts) {
     std::size_t n = static_cast<std::size_t>(model_.bodies[p.a].node_count);
-    if (p.kind == ContactPair::Kind::bodies) n += static_cast<std::size_t>(model_.bodies[p.b].node_count);
+    if (p.kind == ContactPair::Kind::bodies)
+      n += static_cast<std::size_t>(model_.bodies[p.b].node_count);
     if (p.kind == ContactPair::Kind::ball) n += p.ball_facets.size();
     (p.penalty && p.kind == ContactPair::Kind::bodies ? most_penalty : most) += n;
   }
@@ -126,7 +130,9 @@ double Simulation::choose_step() const {
   return dt;
 }
 
-Vec3 Simulation::velocity_at_n(int i) const { return impact::velocity_at_n(model_.state, times_, i); }
+Vec3 Simulation::velocity_at_n(int i) const {
+  return impact::velocity_at_n(model_.state, times_, i);
+}
 
 bool Simulation::check_stability(std::string& why) {
   const StepTimes& st = times_;
@@ -150,7 +156,8 @@ bool Simulation::check_stability(std::string& why) {
   if (bad != std::numeric_limits<int>::max()) {
     const int b = model_.info.body[bad];
     why = at() + "node " + std::to_string(bad - model_.bodies[b].first_node) + " of body '" +
-          model_.bodies[b].name + "' has a non-finite " + (s.x[bad].allFinite() ? "velocity" : "position");
+          model_.bodies[b].name + "' has a non-finite " +
+          (s.x[bad].allFinite() ? "velocity" : "position");
     return false;
   }
   // Infinite: no deformable element (rigid bodies only, the fixed step).

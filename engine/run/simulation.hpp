@@ -19,8 +19,8 @@ namespace impact {
 struct RunOptions {
   std::string out_dir;  // empty: the scene's output.dir
   bool quiet = false;
-  bool write = true;    // false: compute only (tests, calibration)
-  int threads = 0;      // informational; the caller sets TBB's limit
+  bool write = true;  // false: compute only (tests, calibration)
+  int threads = 0;    // informational; the caller sets TBB's limit
 };
 
 class OutputWriter;

@@ -1,9 +1,9 @@
 // The bodies: section: deformable and rigid bodies, their meshes (generated
 // or from a file), elements, hourglass control and initial motion.
-#include "scene/scene_reader.hpp"
-
 #include <filesystem>
 #include <system_error>
+
+#include "scene/scene_reader.hpp"
 
 namespace impact::scene_reader {
 namespace {
@@ -54,9 +54,11 @@ void SceneReader::read_deformable(BodyDef& b, const Value& v) {
   if (element_key) {
     const Value& e = *element_key;
     b.element = e.choice("element", kElements, kElementsLater);
-    const bool solid_element = b.element == "hex8" || b.element == "hex8_full" || b.element == "tet4";
+    const bool solid_element =
+        b.element == "hex8" || b.element == "hex8_full" || b.element == "tet4";
     if (solid_element && planar())
-      e.fail(b.element + " needs a 3d scene (this one is " + dimension_name() + "; use quad4 or tri3)");
+      e.fail(b.element + " needs a 3d scene (this one is " + dimension_name() +
+             "; use quad4 or tri3)");
     if (!solid_element && !planar())
       e.fail(b.element + " is a 2D element (this scene is 3d; use hex8, hex8_full or tet4)");
   }
@@ -78,9 +80,9 @@ void SceneReader::read_deformable(BodyDef& b, const Value& v) {
     if (!ok)
       element_key->fail("generator '" + g + "' makes " +
                         (g == "box" || g == "sphere" ? std::string("hex8 (or hex8_full) or tet4")
-                         : g == "rectangle" ? std::string("quad4 or tri3")
-                         : g == "disc"      ? std::string("quad4")
-                                            : std::string("hex8 (or hex8_full)")) +
+                         : g == "rectangle"          ? std::string("quad4 or tri3")
+                         : g == "disc"               ? std::string("quad4")
+                                                     : std::string("hex8 (or hex8_full)")) +
                         " elements, not " + el +
                         (el == "tet4" && g != "box" ? "; import a tet4 mesh with mesh.file" : "") +
                         (el == "tri3" && g == "disc" ? "; import a tri3 mesh with mesh.file" : ""));
@@ -157,8 +159,9 @@ void SceneReader::read_rigid(BodyDef& b, const Value& v) {
   }
   if (b.motion.kind != MotionDef::Kind::free &&
       (b.initial_velocity.squaredNorm() > 0 || b.initial_angular_velocity.squaredNorm() > 0))
-    motion->fail("a fixed or moving rigid body takes no initial_velocity or "
-                 "initial_angular_velocity (its motion is given here)");
+    motion->fail(
+        "a fixed or moving rigid body takes no initial_velocity or "
+        "initial_angular_velocity (its motion is given here)");
 }
 
 void SceneReader::read_mesh(BodyDef& b, const Value& v) {

@@ -23,8 +23,7 @@ ContactDef SceneReader::read_contact(const Value& v) {
   c.a = a.name;
   c.b = b.name;
 
-  if (auto x = m.find("method"))
-    c.method = x->choice("contact method", {"bipotential", "penalty"});
+  if (auto x = m.find("method")) c.method = x->choice("contact method", {"bipotential", "penalty"});
   if (auto x = m.find("friction")) {
     if (x->is_list()) {
       if (x->items().size() != 2) x->fail("expected mu or [mu1, mu2], got " + x->shown());

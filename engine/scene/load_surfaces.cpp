@@ -1,8 +1,8 @@
 // Analytic surfaces (type: surface) and the shapes of SCENE.md `shape:`.
 // (conventions: geometry/analytic_surface.hpp).
-#include "scene/scene_reader.hpp"
-
 #include <cmath>
+
+#include "scene/scene_reader.hpp"
 
 namespace impact::scene_reader {
 
@@ -18,7 +18,8 @@ void SceneReader::read_surface(BodyDef& b, const Value& v) {
   if (!motion) return;
   if (motion->is_scalar()) {
     if (motion->scalar() == "free")
-      motion->fail("free is for rigid bodies (type: rigid); a surface is fixed or {velocity: [..]}");
+      motion->fail(
+          "free is for rigid bodies (type: rigid); a surface is fixed or {velocity: [..]}");
     motion->choice("motion", {"fixed"});
     b.motion.kind = MotionDef::Kind::fixed;
     return;

@@ -89,19 +89,19 @@ struct MaterialDef {
 };
 
 struct MeshDef {
-  std::string generate;  // box | cylinder | rectangle | disc
-  Vec3 size = Vec3::Zero();            // box [lx,ly,lz], rectangle [lx,ly,0]
-  std::array<int, 3> cells{1, 1, 1};   // box / rectangle cells
+  std::string generate;               // box | cylinder | rectangle | disc
+  Vec3 size = Vec3::Zero();           // box [lx,ly,lz], rectangle [lx,ly,0]
+  std::array<int, 3> cells{1, 1, 1};  // box / rectangle cells
   Vec3 origin = Vec3::Zero();
-  double radius = 0;                   // cylinder, disc
-  double length = 0;                   // cylinder
-  int axis = 2;                        // cylinder: 0 = x, 1 = y, 2 = z
-  int radial = 1;                      // cylinder, disc: cells.radial
-  int axial = 1;                       // cylinder: cells.axial
-  bool half = false;                   // disc: only x >= 0
-  std::string file;                    // imported mesh (.msh, .vtu, .vtk), resolved
-                                       // against the scene file's folder
-  std::vector<std::string> blocks;     // imported mesh: the element blocks to take
+  double radius = 0;                // cylinder, disc
+  double length = 0;                // cylinder
+  int axis = 2;                     // cylinder: 0 = x, 1 = y, 2 = z
+  int radial = 1;                   // cylinder, disc: cells.radial
+  int axial = 1;                    // cylinder: cells.axial
+  bool half = false;                // disc: only x >= 0
+  std::string file;                 // imported mesh (.msh, .vtu, .vtk), resolved
+                                    // against the scene file's folder
+  std::vector<std::string> blocks;  // imported mesh: the element blocks to take
   SourceRef where;
 };
 

@@ -37,7 +37,7 @@ inline bool is_plain_name(const std::string& s) {
 }
 
 inline bool same_pair(const std::string& a1, const std::string& b1, const std::string& a2,
-               const std::string& b2) {
+                      const std::string& b2) {
   return (a1 == a2 && b1 == b2) || (a1 == b2 && b1 == a2);
 }
 

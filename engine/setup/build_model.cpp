@@ -22,8 +22,12 @@ namespace {
 std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& defs) {
   using Q = Probe::Quantity;
   static const std::pair<const char*, Q> kQuantities[] = {
-      {"bbox", Q::bbox},         {"velocity", Q::velocity},         {"angular_velocity", Q::angular_velocity},
-      {"position", Q::position}, {"energy", Q::energy},             {"normal_force", Q::normal_force},
+      {"bbox", Q::bbox},
+      {"velocity", Q::velocity},
+      {"angular_velocity", Q::angular_velocity},
+      {"position", Q::position},
+      {"energy", Q::energy},
+      {"normal_force", Q::normal_force},
       {"tangential_force", Q::tangential_force}};
   std::vector<Probe> out;
   for (const ProbeDef& d : defs) {
@@ -72,7 +76,7 @@ Model build_model(const SceneDef& def) {
     m.materials.push_back(make_material(md));
     m.material_names.push_back(md.name);
   }
-  const Formulation form = def.dimension == Dimension::three_d      ? Formulation::solid
+  const Formulation form = def.dimension == Dimension::three_d        ? Formulation::solid
                            : def.dimension == Dimension::plane_strain ? Formulation::plane_strain
                                                                       : Formulation::axisymmetric;
 
@@ -84,7 +88,9 @@ Model build_model(const SceneDef& def) {
     const BodyDef& bd = def.bodies[bi];
     Body body;
     body.name = bd.name;
-    body.type = bd.type == "rigid" ? BodyType::rigid : bd.type == "surface" ? BodyType::surface : BodyType::deformable;
+    body.type = bd.type == "rigid"     ? BodyType::rigid
+                : bd.type == "surface" ? BodyType::surface
+                                       : BodyType::deformable;
     body.def_index = static_cast<int>(bi);
     if (bd.type == "rigid" && !bd.shape.kind.empty()) {
       // A rigid ball: its centre is its one node (mass and inertia:
@@ -145,7 +151,8 @@ Model build_model(const SceneDef& def) {
     if (bd.element == "hex8_full") b.points = 8;
     // Constant-strain and fully integrated elements have no hourglass modes
     // (the loader refuses an hourglass model for them).
-    if (bd.element != "hex8" && bd.element != "quad4") b.hourglass.model = HourglassDef::Model::none;
+    if (bd.element != "hex8" && bd.element != "quad4")
+      b.hourglass.model = HourglassDef::Model::none;
     b.conn = mesh.connectivity;
     for (int& c : b.conn) c += body.first_node;
     body.batches.push_back(static_cast<int>(m.batches.size()));
@@ -265,14 +272,15 @@ Model build_model(const SceneDef& def) {
   // Contact pairs: a deformable body against an analytic surface.
   for (const auto& cd : def.contacts) {
     const int a = m.body_index(cd.a), b = m.body_index(cd.b);
-    if (a < 0 || b < 0)
-      throw SceneError(cd.where, "unknown body '" + (a < 0 ? cd.a : cd.b) + "'");
+    if (a < 0 || b < 0) throw SceneError(cd.where, "unknown body '" + (a < 0 ? cd.a : cd.b) + "'");
     // A rigid body has a mesh: it meets other bodies through its facets and
     // surfaces through its nodes, as a deformable one does.
-    const bool a_def = m.bodies[a].type != BodyType::surface, b_def = m.bodies[b].type != BodyType::surface;
+    const bool a_def = m.bodies[a].type != BodyType::surface,
+               b_def = m.bodies[b].type != BodyType::surface;
     const bool rigid = m.bodies[a].type == BodyType::rigid || m.bodies[b].type == BodyType::rigid;
     if (rigid && cd.method == "penalty")
-      throw SceneError(cd.where, "penalty contact with a rigid body is not implemented (use bipotential)");
+      throw SceneError(cd.where,
+                       "penalty contact with a rigid body is not implemented (use bipotential)");
     if (rigid && cd.orthotropic && cd.mu1 != cd.mu2)
       throw SceneError(cd.where, "orthotropic friction with a rigid body is not implemented");
     ContactPair p;
@@ -318,7 +326,8 @@ Model build_model(const SceneDef& def) {
       p.penalty = true;
       p.penalty_scale = cd.penalty_scale;
       p.springs_a = penalty_springs(m, p.a, cd.penalty_scale);
-      if (p.kind == ContactPair::Kind::bodies) p.springs_b = penalty_springs(m, p.b, cd.penalty_scale);
+      if (p.kind == ContactPair::Kind::bodies)
+        p.springs_b = penalty_springs(m, p.b, cd.penalty_scale);
     }
     p.mu = cd.mu1;
     p.orthotropic = cd.orthotropic && cd.mu1 != cd.mu2;

@@ -26,7 +26,8 @@ ContactPair::PenaltySprings penalty_springs(const Model& m, int body, double sca
   for (int bi : b.batches) {
     const ElementBatch& batch = m.batches[bi];
     const auto& mat = m.materials[batch.material];
-    const double modulus = materials::density(mat) * std::pow(materials::reference_wave_speed(mat), 2);
+    const double modulus =
+        materials::density(mat) * std::pow(materials::reference_wave_speed(mat), 2);
     std::vector<int> conn(batch.conn.begin(), batch.conn.end());
     for (int& n : conn) n -= b.first_node;
     const auto surface = broadphase::extract_boundary(boundary_type(batch.type), conn);
@@ -38,8 +39,9 @@ ContactPair::PenaltySprings penalty_springs(const Model& m, int body, double sca
       for (int i = 0; i < nf; ++i) c[i] = m.info.X[b.first_node + facet[i]];
       Vec3 area = facet_area_vector(c, nf);
       if (nf == 2)  // a segment's area: its length times the depth (2 pi r at its midpoint)
-        area *= batch.formulation == Formulation::axisymmetric ? kTwoPi * 0.5 * (c[0].x() + c[1].x())
-                                                               : m.def.thickness;
+        area *= batch.formulation == Formulation::axisymmetric
+                    ? kTwoPi * 0.5 * (c[0].x() + c[1].x())
+                    : m.def.thickness;
       const double A = area.norm();
       if (!(A > 0)) continue;
       const double depth = batch.volume0[e] / A;  // L = V / A

@@ -52,7 +52,8 @@ RigidBody make_rigid_body(const Model& m, int body_index) {
             for (int a = 0; a < 8; ++a) {
               const double* ca = kCorner[a];
               const double f[3] = {1 + xi[0] * ca[0], 1 + xi[1] * ca[1], 1 + xi[2] * ca[2]};
-              const Vec3 dN(ca[0] * f[1] * f[2] / 8, f[0] * ca[1] * f[2] / 8, f[0] * f[1] * ca[2] / 8);
+              const Vec3 dN(ca[0] * f[1] * f[2] / 8, f[0] * ca[1] * f[2] / 8,
+                            f[0] * f[1] * ca[2] / 8);
               const Vec3& X = m.info.X[c[a]];
               x += (f[0] * f[1] * f[2] / 8) * X;
               J += X * dN.transpose();

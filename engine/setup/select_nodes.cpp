@@ -15,7 +15,8 @@ std::vector<int> select_nodes(const Model& m, const NodeSelectDef& sel,
                                     "' is rigid: it moves as a whole, give its motion (free, fixed "
                                     "or {velocity: [..]}) instead of boundary conditions");
   if (body.type != BodyType::deformable)
-    throw SceneError(sel.where, "body '" + sel.body + "' has no nodes (it is a " + std::string(body_type_name(body.type)) + ")");
+    throw SceneError(sel.where, "body '" + sel.body + "' has no nodes (it is a " +
+                                    std::string(body_type_name(body.type)) + ")");
   std::vector<int> out;
   if (sel.has_box) {
     // Inclusive, with a tolerance of 1e-9 of the body's size so that a box
@@ -44,8 +45,7 @@ std::vector<int> select_nodes(const Model& m, const NodeSelectDef& sel,
     }
     for (int i : it->second) out.push_back(body.first_node + i);
   }
-  if (out.empty())
-    throw SceneError(sel.where, "selects no nodes of body '" + sel.body + "'");
+  if (out.empty()) throw SceneError(sel.where, "selects no nodes of body '" + sel.body + "'");
   return out;
 }
 

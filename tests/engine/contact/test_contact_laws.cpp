@@ -484,8 +484,8 @@ TEST(BipotentialIteration, AdaptiveRhoStallsOnSomeIllConditionedSticking) {
     }
     EXPECT_LE((b.r - r_star).norm(), 1e-8 * r_star.norm()) << "case " << c;
   }
-  std::cout << "[ iterations ] condition 100, sticking, adaptive rho: " << unconverged
-            << " of " << cases.size() << " unconverged in the engine's budget\n";
+  std::cout << "[ iterations ] condition 100, sticking, adaptive rho: " << unconverged << " of "
+            << cases.size() << " unconverged in the engine's budget\n";
   EXPECT_LE(unconverged, 27);
 }
 

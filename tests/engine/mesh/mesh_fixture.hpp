@@ -2,13 +2,10 @@
 // node distances of a mesh, and MeshDefs of each generator.
 #pragma once
 
-#include "mesh/mesh_generators.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>  // cross()
 #include <Eigen/LU>        // determinant()
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,6 +15,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "mesh/mesh_generators.hpp"
 namespace impact::mesh_test {
 
 constexpr double pi = std::numbers::pi;
@@ -78,7 +77,8 @@ inline double measure(const Mesh& mesh) {
         sum += hex_det(mesh, e, g * Vec3(kHexCorner[i][0], kHexCorner[i][1], kHexCorner[i][2]));
       }
     } else {
-      for (int i = 0; i < 4; ++i) sum += quad_det(mesh, e, g * kQuadCorner[i][0], g * kQuadCorner[i][1]);
+      for (int i = 0; i < 4; ++i)
+        sum += quad_det(mesh, e, g * kQuadCorner[i][0], g * kQuadCorner[i][1]);
     }
   }
   return sum;
@@ -130,7 +130,7 @@ inline MeshDef rectangle_def(double lx, double ly, int nx, int ny) {
 }
 
 inline MeshDef cylinder_def(double radius, double length, int radial, int axial, int axis = 2,
-                     Vec3 origin = Vec3::Zero()) {
+                            Vec3 origin = Vec3::Zero()) {
   MeshDef d;
   d.generate = "cylinder";
   d.radius = radius;
@@ -185,7 +185,8 @@ inline std::pair<double, double> edge_range(const Mesh& mesh) {
     for (int i = 0; i < ne; ++i) {
       const int* ab = mesh.type == ElementType::hex8 ? hex_edges[i] : quad_edges[i];
       const double len = (mesh.nodes[mesh.connectivity[npe * e + ab[0]]] -
-                          mesh.nodes[mesh.connectivity[npe * e + ab[1]]]).norm();
+                          mesh.nodes[mesh.connectivity[npe * e + ab[1]]])
+                             .norm();
       lo = std::min(lo, len);
       hi = std::max(hi, len);
     }

@@ -33,7 +33,9 @@ namespace fs = std::filesystem;
 inline const SourceRef kWhere{"scene.yaml", 7, "bodies[0].mesh.file"};
 inline const std::string kPrefix = "scene.yaml:7: bodies[0].mesh.file: ";
 
-inline std::string data(const std::string& name) { return std::string(IMPACT_MESH_DATA_DIR) + "/" + name; }
+inline std::string data(const std::string& name) {
+  return std::string(IMPACT_MESH_DATA_DIR) + "/" + name;
+}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -124,7 +126,8 @@ class MeshReadersTest : public ::testing::Test {
 // (1), point "tip" (3) at node 11.
 
 Vec3 grid_point(int p) { return Vec3(p % 3, (p / 3) % 2, p / 6); }
-inline const std::vector<int> kTwoHexConnectivity = {0, 1, 4, 3, 6, 7, 10, 9, 1, 2, 5, 4, 7, 8, 11, 10};
+inline const std::vector<int> kTwoHexConnectivity = {0, 1, 4, 3, 6, 7, 10, 9,
+                                                     1, 2, 5, 4, 7, 8, 11, 10};
 
 inline void expect_two_hex(const MeshFile& f) {
   EXPECT_EQ(f.dimension, 3);

@@ -17,9 +17,9 @@ TEST(Box, CountsGroupsAndVolume) {
 
   // Faces: the node count of each face and the coordinate, exactly.
   const std::map<std::string, std::pair<int, double>> faces = {
-      {"xmin", {5 * 6, origin.x()}},           {"xmax", {5 * 6, origin.x() + size.x()}},
-      {"ymin", {4 * 6, origin.y()}},           {"ymax", {4 * 6, origin.y() + size.y()}},
-      {"zmin", {4 * 5, origin.z()}},           {"zmax", {4 * 5, origin.z() + size.z()}}};
+      {"xmin", {5 * 6, origin.x()}}, {"xmax", {5 * 6, origin.x() + size.x()}},
+      {"ymin", {4 * 6, origin.y()}}, {"ymax", {4 * 6, origin.y() + size.y()}},
+      {"zmin", {4 * 5, origin.z()}}, {"zmax", {4 * 5, origin.z() + size.z()}}};
   for (const auto& [name, expect] : faces) {
     ASSERT_TRUE(mesh.node_groups.count(name)) << name;
     const std::vector<int>& g = mesh.node_groups.at(name);

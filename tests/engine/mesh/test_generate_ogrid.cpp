@@ -51,7 +51,6 @@ TEST(Cylinder, VolumeIsTheInscribedPolygonTimesLength) {
   }
 }
 
-
 TEST(Cylinder, PositiveJacobianQualityAndSizes) {
   for (int nr = 1; nr <= 16; ++nr) {
     // Axial cells of about the section's cell size, so that the axial edges

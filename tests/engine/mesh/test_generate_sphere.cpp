@@ -7,7 +7,6 @@ namespace {
 
 // --- sphere ---------------------------------------------------------------------
 
-
 // The six faces of a VTK_HEXAHEDRON, each ordered so that its normal
 // (right-hand rule) points out of a positive-Jacobian hex.
 constexpr int kHexFace[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},

@@ -141,7 +141,8 @@ bodies:
 )";
 
 // `text` with `from` (which must occur exactly once) replaced by `to`.
-inline std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+inline std::string replaced(const std::string& text, const std::string& from,
+                            const std::string& to) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the scene";
   EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' occurs twice";

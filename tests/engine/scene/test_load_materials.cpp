@@ -82,11 +82,11 @@ TEST_F(SceneLoader, LinearElasticReadsTheKeysOfElastic) {
   EXPECT_ERROR(error_of(nu), at(line_with(nu, "poisson")) + "materials.steel.poisson: ",
                "must be in (-1, 0.5), got 0.5");
   const std::string rho = with_material(replaced(kLinear, "density: 2800", "density: 0"));
-  EXPECT_ERROR(error_of(rho), at(line_with(rho, "density")) + "materials.steel.density: ",
-               "must be > 0, got 0");
+  EXPECT_ERROR(error_of(rho),
+               at(line_with(rho, "density")) + "materials.steel.density: ", "must be > 0, got 0");
   const std::string young = with_material(replaced(kLinear, "young: 48.0e9", "young: -1"));
-  EXPECT_ERROR(error_of(young), at(line_with(young, "young")) + "materials.steel.young: ",
-               "must be > 0, got -1");
+  EXPECT_ERROR(error_of(young),
+               at(line_with(young, "young")) + "materials.steel.young: ", "must be > 0, got -1");
   const std::string no_young = with_material(replaced(kLinear, "    young: 48.0e9\n", ""));
   EXPECT_ERROR(error_of(no_young), at(line_with(no_young, "steel:")) + "materials.steel.young: ",
                "missing required key for model: linear_elastic");
@@ -255,18 +255,19 @@ TEST_F(SceneLoader, EosRefusesBadValuesUnknownKeysAndOtherModels) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.to);
     const std::string scene = with_material(kJ2 + replaced(kEos, c.from, c.to));
-    EXPECT_ERROR(error_of(scene), at(line_with(scene, "eos:")) + "materials.steel.eos." + c.key + ": ",
-                 c.gist);
+    EXPECT_ERROR(error_of(scene),
+                 at(line_with(scene, "eos:")) + "materials.steel.eos." + c.key + ": ", c.gist);
   }
   // Not a map.
   const std::string scalar = with_material(kJ2 + "    eos: mie_gruneisen\n");
-  EXPECT_ERROR(error_of(scalar), at(line_with(scalar, "eos:")) + "materials.steel.eos: ",
-               "expected a map");
+  EXPECT_ERROR(error_of(scalar),
+               at(line_with(scalar, "eos:")) + "materials.steel.eos: ", "expected a map");
   // A model without a separate deviatoric part cannot take it.
   const std::string elastic =
       replaced(kMinimal, "  steel: {model: elastic, density: 7800, young: 210.0e9, poisson: 0.3}\n",
                "  steel:\n    model: elastic\n    density: 7800\n    young: 210.0e9\n"
-               "    poisson: 0.3\n" + kEos);
+               "    poisson: 0.3\n" +
+                   kEos);
   EXPECT_ERROR(error_of(elastic), at(line_with(elastic, "eos:")) + "materials.steel.eos: ",
                "model 'elastic' cannot take an eos");
   const std::string rubber = with_material(kMooneyRivlin + kEos);

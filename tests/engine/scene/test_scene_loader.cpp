@@ -319,7 +319,8 @@ TEST_F(SceneLoader, SphereGeneratorReadsRadiusCellsOrigin) {
 TEST_F(SceneLoader, NotImplementedYetIsSaidPlainly) {
   // A rigid material has a density only, and only rigid bodies take it.
   const std::string rigid_model = replaced(kFull, "model: elastic", "model: rigid");
-  EXPECT_ERROR(error_of(rigid_model), at(line_with(rigid_model, "young")) + "materials.copper.young: ",
+  EXPECT_ERROR(error_of(rigid_model),
+               at(line_with(rigid_model, "young")) + "materials.copper.young: ",
                "not a key of model 'rigid'");
   // A rigid body's shape is a ball: a plane has no volume (nor mass).
   const std::string rigid = replaced(kFull, "type: surface\n    shape: {plane",
@@ -368,17 +369,22 @@ TEST_F(SceneLoader, NewElementsCheckGeneratorAndHourglass) {
 // A rigid body: a mesh, a material (its density), a motion; the loader
 // reads them and names the line of each mistake.
 TEST_F(SceneLoader, RigidBodiesReadTheirMotionAndRefuseWhatTheyCannotTake) {
-  const std::string rigid = replaced(kFull, "    type: deformable\n    material: rubber",
-                                     "    type: rigid\n    material: rubber\n    motion: {velocity: [0, 1, 0]}");
-  const SceneDef def = load_scene(write(replaced(rigid, "  - nodes: {body: block, group: top}\n    velocity: [0, 0, -1.0]\n", "")));
+  const std::string rigid =
+      replaced(kFull, "    type: deformable\n    material: rubber",
+               "    type: rigid\n    material: rubber\n    motion: {velocity: [0, 1, 0]}");
+  const SceneDef def = load_scene(write(
+      replaced(rigid, "  - nodes: {body: block, group: top}\n    velocity: [0, 0, -1.0]\n", "")));
   ASSERT_EQ(def.bodies[1].type, "rigid");
   EXPECT_EQ(def.bodies[1].motion.kind, MotionDef::Kind::velocity);
   EXPECT_EQ(def.bodies[1].motion.velocity, Vec3(0, 1, 0));
   // Boundary conditions on it: its motion says how it moves.
-  EXPECT_ERROR(error_of(rigid), at(line_with(rigid, "{body: block, group: top}")) + "boundary_conditions.1.nodes.body: ",
-               "'block' is rigid: it moves as a whole");
+  EXPECT_ERROR(
+      error_of(rigid),
+      at(line_with(rigid, "{body: block, group: top}")) + "boundary_conditions.1.nodes.body: ",
+      "'block' is rigid: it moves as a whole");
   // A hourglass key is a deformable body's.
-  const std::string hg = replaced(rigid, "motion: {velocity: [0, 1, 0]}", "hourglass: {model: none}");
+  const std::string hg =
+      replaced(rigid, "motion: {velocity: [0, 1, 0]}", "hourglass: {model: none}");
   EXPECT_ERROR(error_of(hg), at(line_with(hg, "hourglass: {model: none}")) + "bodies.1.hourglass: ",
                "unknown key for type: rigid");
   // A moving rigid body takes no initial velocity.
@@ -387,12 +393,14 @@ TEST_F(SceneLoader, RigidBodiesReadTheirMotionAndRefuseWhatTheyCannotTake) {
   EXPECT_ERROR(error_of(both), at(line_with(both, "motion: fixed")) + "bodies.1.motion: ",
                "a fixed or moving rigid body takes no initial_velocity");
   // A rigid material on a deformable body.
-  const std::string mat = replaced(kFull, "    model: neo_hookean\n    density: 1100\n    young: 5.0e6\n    poisson: 0.45",
-                                   "    model: rigid\n    density: 1100");
+  const std::string mat = replaced(
+      kFull, "    model: neo_hookean\n    density: 1100\n    young: 5.0e6\n    poisson: 0.45",
+      "    model: rigid\n    density: 1100");
   EXPECT_ERROR(error_of(mat), at(line_with(mat, "material: rubber")) + "bodies.1.material: ",
                "material 'rubber' is rigid: it is for bodies of type: rigid");
   // 2D scenes have none yet.
-  const std::string flat = replaced(kAxisymmetric, "name: ball\n    type: deformable", "name: ball\n    type: rigid");
+  const std::string flat =
+      replaced(kAxisymmetric, "name: ball\n    type: deformable", "name: ball\n    type: rigid");
   EXPECT_ERROR(error_of(flat), at(line_with(flat, "type: rigid")) + "bodies.0.type: ",
                "rigid bodies need a 3d scene");
 }
