@@ -44,3 +44,5 @@ add_test(NAME test_api_example COMMAND api_example)
 add_test(NAME test_include_order
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_include_order.py ${PROJECT_SOURCE_DIR})
 impact_add_test(test_allocations run/test_allocations.cpp impact_engine)
+impact_add_test(test_write_outputs output/test_write_outputs.cpp impact_engine)
+target_compile_definitions(test_write_outputs PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

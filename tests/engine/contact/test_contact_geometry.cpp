@@ -1,4 +1,6 @@
-// Closest-point geometry (engine/contact_geometry): node-to-segment (2D),
+// Over 500 lines: the closest point on each facet kind (segment, triangle,
+// warped quad) with its random-case checks and their shared generators.
+// Closest-point geometry (engine/contact/contact_geometry): node-to-segment (2D),
 // node-to-triangle, node-to-bilinear-quad (warped), against brute force,
 // finite differences and the orientation of broadphase/boundary_extraction.
 #include <gtest/gtest.h>

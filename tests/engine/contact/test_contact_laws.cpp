@@ -1,3 +1,5 @@
+// Over 500 lines: one law per section, each with its closed forms, its
+// fixed-point checks and the reasons for its tolerances.
 // The local contact laws of engine/contact/contact_laws.hpp on their own:
 // the projection on the Coulomb cone, the exact radial return of an
 // isolated contact with isotropic W, the bi-potential iteration (adaptive
