@@ -32,7 +32,12 @@ endfunction()
 add_subdirectory(materials)
 add_subdirectory(engine)
 add_subdirectory(broadphase)
-add_subdirectory(verification)
+# The sanitizer pass runs the unit tests only (ctest -LE verification), so
+# its preset does not build the verification tests (IMPACT_VERIFICATION OFF).
+option(IMPACT_VERIFICATION "Build the verification tests (whole scenes)" ON)
+if(IMPACT_VERIFICATION)
+  add_subdirectory(verification)
+endif()
 if(IMPACT_BENCH)
   add_subdirectory(bench)
 endif()

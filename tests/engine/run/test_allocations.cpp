@@ -26,6 +26,14 @@ std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// Under AddressSanitizer (the sanitizer pass of run_tests.sh) the counter is
+// left out: ASan has its own operator new, and a library that allocates
+// through it (FCL's new[]) would be freed through ours. The tests skip there;
+// the release pass runs them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCounting = false;
+#else
+constexpr bool kCounting = true;
 void* operator new(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed))
     g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -49,6 +57,7 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif
 
 namespace impact {
 namespace {
@@ -58,6 +67,7 @@ namespace fs = std::filesystem;
 // Heap allocations over steps 11..20 of `scene` (YAML text), outputs written
 // to a temporary directory with a history row every step.
 long allocations_in_steps(const std::string& name, const std::string& scene) {
+  if (!kCounting) return 0;
   const fs::path dir = fs::temp_directory_path() / ("impact_alloc_" + name);
   fs::create_directories(dir);
   const fs::path file = dir / "scene.yaml";
@@ -147,14 +157,17 @@ output:
 )";
 
 TEST(Allocations, NoneInTheStepAgainstAnAnalyticSurface) {
+  if (!kCounting) GTEST_SKIP() << "no allocation counter under AddressSanitizer";
   EXPECT_EQ(allocations_in_steps("plane", kBlockOnPlane), 0);
 }
 
 TEST(Allocations, NoneInTheStepBetweenTwoBodies) {
+  if (!kCounting) GTEST_SKIP() << "no allocation counter under AddressSanitizer";
   EXPECT_EQ(allocations_in_steps("bodies", kBlockOnBlock), 0);
 }
 
 TEST(Allocations, NoneInTheStepWithPenaltyContact) {
+  if (!kCounting) GTEST_SKIP() << "no allocation counter under AddressSanitizer";
   std::string s = kBlockOnBlock;
   s.replace(s.find("friction: 0.2}"), 14, "friction: 0.2, method: penalty}");
   EXPECT_EQ(allocations_in_steps("penalty", s), 0);
@@ -163,6 +176,7 @@ TEST(Allocations, NoneInTheStepWithPenaltyContact) {
 // A rigid ball on a slab: the ball pair kind (the slab's nodes on the
 // sphere, the centre on the slab's facets), the lever arm in W.
 TEST(Allocations, NoneInTheStepOfARigidBallOnASlab) {
+  if (!kCounting) GTEST_SKIP() << "no allocation counter under AddressSanitizer";
   const char* ball = R"(
 end_time: 1.0e-5
 materials:
@@ -189,6 +203,7 @@ output:
 }
 
 TEST(Allocations, NoneInTheStepOfEachElementFamily) {
+  if (!kCounting) GTEST_SKIP() << "no allocation counter under AddressSanitizer";
   for (const char* element : {"hex8_full", "tet4"}) {
     std::string s = kBlockOnPlane;
     s.replace(s.find("    initial_velocity"), 0, std::string("    element: ") + element + "\n");
