@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -29,14 +28,24 @@ int vtk_cell_type(ElementType t) {
   return 0;
 }
 
-// The frame fields of SCENE.md, one bit each (resolved once from
-// output.fields in the constructor).
+// The frame fields of SCENE.md, one bit each, in the order of kFrameFields:
+// output.fields becomes a mask once, in the constructor; a frame tests bits.
 constexpr const char* kFrameFields[] = {"displacement", "velocity",   "contact_force",
                                         "stress",       "von_mises",  "plastic_strain",
                                         "pressure",     "temperature"};
-unsigned field_bit(const char* name) {
+enum FrameField : unsigned {
+  kDisplacement = 1u << 0,
+  kVelocity = 1u << 1,
+  kContactForce = 1u << 2,
+  kStress = 1u << 3,
+  kVonMises = 1u << 4,
+  kPlasticStrain = 1u << 5,
+  kPressure = 1u << 6,
+  kTemperature = 1u << 7,
+};
+unsigned field_bit(const std::string& name) {
   for (unsigned k = 0; k < std::size(kFrameFields); ++k)
-    if (std::strcmp(kFrameFields[k], name) == 0) return 1u << k;
+    if (name == kFrameFields[k]) return 1u << k;
   return 0;
 }
 
@@ -99,7 +108,7 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
   end_time_ = m.def.end_time;
   interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
   frames_total_ = m.def.output.frames;
-  for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f.c_str());
+  for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f);
   start_ = last_progress_ = std::chrono::steady_clock::now();
 }
 
@@ -202,7 +211,7 @@ void OutputWriter::history_row(const StepView& sim) {
 
 void OutputWriter::frame(const StepView& sim) {
   const Model& m = sim.model();
-  auto wants = [&](const char* f) { return (fields_ & field_bit(f)) != 0; };
+  auto wants = [&](FrameField f) { return (fields_ & f) != 0; };
   char idx[16];
   std::snprintf(idx, sizeof idx, "%06d", frames_written_);
   for (int bi = 0; bi < static_cast<int>(m.bodies.size()); ++bi) {
@@ -221,10 +230,10 @@ void OutputWriter::frame(const StepView& sim) {
       }
       fd.point_data.push_back(std::move(a));
     };
-    if (wants("displacement"))
+    if (wants(kDisplacement))
       point_vec("displacement", [&](int i) { return Vec3(m.state.x[i] - m.info.X[i]); });
-    if (wants("velocity")) point_vec("velocity", [&](int i) { return sim.velocity_at_n(i); });
-    if (wants("contact_force"))
+    if (wants(kVelocity)) point_vec("velocity", [&](int i) { return sim.velocity_at_n(i); });
+    if (wants(kContactForce))
       point_vec("contact_force", [&](int i) { return m.state.f_contact[i]; });
     FrameArray stress{"stress", 6, {}}, vm{"von_mises", 1, {}}, pr{"pressure", 1, {}};
     FrameArray eps{"plastic_strain", 1, {}}, temp{"temperature", 1, {}};
@@ -270,11 +279,11 @@ void OutputWriter::frame(const StepView& sim) {
       for (FrameArray* a : {&vm, &pr, &eps, &temp}) a->values.push_back(0.0);
       fd.cell_data.push_back({"radius", 1, {body.ball_radius}});
     }
-    if (wants("stress")) fd.cell_data.push_back(std::move(stress));
-    if (wants("von_mises")) fd.cell_data.push_back(std::move(vm));
-    if (wants("pressure")) fd.cell_data.push_back(std::move(pr));
-    if (wants("plastic_strain")) fd.cell_data.push_back(std::move(eps));
-    if (wants("temperature")) fd.cell_data.push_back(std::move(temp));
+    if (wants(kStress)) fd.cell_data.push_back(std::move(stress));
+    if (wants(kVonMises)) fd.cell_data.push_back(std::move(vm));
+    if (wants(kPressure)) fd.cell_data.push_back(std::move(pr));
+    if (wants(kPlasticStrain)) fd.cell_data.push_back(std::move(eps));
+    if (wants(kTemperature)) fd.cell_data.push_back(std::move(temp));
     fd.field_strings.emplace_back("body", body.name);
     const std::string file = std::string("frames/") + body.name + "_" + idx + ".vtu";
     write_vtu((fs::path(dir_) / file).string(), fd);

@@ -246,12 +246,13 @@ TEST(InternalForces, Hex8OnePointAtAnAffineStateIsTheGradientOfTheEnergy) {
 TEST(InternalForces, Hex8OnePointMismatchIsFirstOrderInTheNonAffineMove) {
   for (const char* material : {"elastic", "neo_hookean"}) {
     const Case c{"hex8", Dimension::three_d, material};
-    const double small = internal_force_error(c, 0.001), large = internal_force_error(c, 0.03);
+    constexpr double kSmall = 0.001, kLarge = 0.03;  // the non-affine moves, in cells
+    const double small = internal_force_error(c, kSmall), large = internal_force_error(c, kLarge);
     std::printf("hex8 one-point, %s: force vs energy gradient %.3g at 0.001 h, %.3g at 0.03 h\n",
                 material, small, large);
     EXPECT_GT(small, 1000 * kTolerance) << c.label();
     EXPECT_LT(large, 0.02) << c.label();
-    EXPECT_NEAR(large / small, 30.0, 6.0) << c.label();
+    EXPECT_NEAR(large / small, kLarge / kSmall, 0.2 * kLarge / kSmall) << c.label();
   }
 }
 
