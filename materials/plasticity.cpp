@@ -188,6 +188,12 @@ struct JohnsonCookFlow {
   }
 };
 
+inline double det3(const Mat3& F) {
+  return F(0, 0) * (F(1, 1) * F(2, 2) - F(1, 2) * F(2, 1)) -
+         F(0, 1) * (F(1, 0) * F(2, 2) - F(1, 2) * F(2, 0)) +
+         F(0, 2) * (F(1, 0) * F(2, 1) - F(1, 1) * F(2, 0));
+}
+
 // F^-1 = adj(F) / J.
 inline Mat3 inverse(const Mat3& F, double j) {
   Mat3 G;
@@ -223,7 +229,7 @@ void radial_return(const char* model, const Elasticity& el, const Hardening& har
   const double lambda = el.lambda, mu = el.mu, bulk = el.lambda + 2.0 / 3.0 * el.mu;
   detail::for_each_principal(
       pts,
-      [&](std::size_t i, const detail::LeftStretch& ls, double (&a)[6]) {
+      [&](std::size_t i, const detail::LeftStretch& ls, double(&a)[6]) {
         // b_e^tr - I = F (C_p^-1 - I) F^T + (F F^T - I)
         const Mat3& F = pts.F[i];
         const double* s = pts.state.data() + i * ss;
@@ -238,7 +244,7 @@ void radial_return(const char* model, const Elasticity& el, const Hardening& har
         a[5] = T(0, 2) + ls.a[5];
       },
       [&](std::size_t i, const detail::SymEigenLanes& e, int l, const detail::LeftStretch& ls,
-          const double (&d_tr)[3], Vec6& out, double& c) {
+          const double(&d_tr)[3], Vec6& out, double& c) {
         double* s = pts.state.data() + i * ss;
         const double j = 1.0 + ls.jm1;
         double d[3] = {d_tr[0], d_tr[1], d_tr[2]};
@@ -297,6 +303,94 @@ void radial_return(const char* model, const Elasticity& el, const Hardening& har
       });
 }
 
+// The hypoelastic formulation (PlasticFormulation::hypoelastic,
+// plasticity.hpp), per point and step, with F0 = F^n (from the state) and
+// F1 = F^{n+1}:
+//   1. G = (F1 - F0) Fm^-1, Fm = (F0 + F1) / 2: the gradient of the step's
+//      displacement on the mid-step configuration, d eps = sym G,
+//      omega = skew G (the central-difference strain increment, second
+//      order in the step);
+//   2. R = (I - omega / 2)^-1 (I + omega / 2), an exact rotation, and
+//      sigma_r = R sigma^n R^T (Hughes & Winget, IJNME 15 (1980) 1862-1867,
+//      eq. 24-27: an incrementally objective integration of the Jaumann
+//      rate; a rigid rotation of any size leaves |sigma| unchanged);
+//   3. trial sigma_r + lambda tr(d eps) I + 2 mu d eps, and the radial
+//      return of the small-strain theory on it (Simo & Hughes 1998, Box 3.1;
+//      the same Hardening::solve as the finite-strain return, on the von
+//      Mises stress of the Cauchy trial): s = s_tr (1 - 3 mu d eps_p / q_tr).
+// The wave speed: the acoustic tensor of the rate form is the elastic one,
+// (lambda + 2 mu) / rho on its fastest wave, plus stress terms (the
+// Jaumann correction and the initial-stress term) each bounded by the
+// largest principal |sigma|, which is below the Frobenius norm |sigma|:
+//   c^2 = (lambda + 2 mu + 2 |sigma|) / rho,  rho = rho0 / J,
+// an upper bound (for copper at 400 MPa it is 0.2% above the elastic speed).
+template <class Hardening>
+void hypoelastic_return(const char* model, const Elasticity& el, const Hardening& hard, int ss,
+                        const PointSpan& pts) {
+  detail::check_span_sizes(model, pts);
+  const std::size_t n = pts.F.size();
+  if (pts.state.size() != n * static_cast<std::size_t>(ss))
+    throw std::invalid_argument(std::string(model) + "::update: state has " +
+                                std::to_string(pts.state.size()) + " doubles, expected " +
+                                std::to_string(n * static_cast<std::size_t>(ss)));
+  const double lambda = el.lambda, mu = el.mu, modulus = el.lambda + 2.0 * el.mu;
+  for (std::size_t i = 0; i < n; ++i) {
+    double* s = pts.state.data() + i * ss;
+    const Mat3& F1 = pts.F[i];
+    Mat3 H0;  // F0 - I
+    H0 << s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8];
+    const double j1 = det3(F1);
+    if (!(j1 > 0)) {
+      detail::set_nan(pts.stress[i], pts.wave_speed[i]);
+      continue;
+    }
+    Mat3 H1 = F1;
+    for (int k = 0; k < 3; ++k) H1(k, k) -= 1.0;
+    const Mat3 dF = H1 - H0;
+    const Mat3 Fm = Mat3::Identity() + 0.5 * (H0 + H1);
+    const Mat3 G = dF * inverse(Fm, det3(Fm));
+    // omega / 2 as the vector w (omega x = w x x), and R by Rodrigues' form
+    // of (I - W)^-1 (I + W): R = I + 2 / (1 + |w|^2) (W + W^2).
+    const double wx = 0.25 * (G(2, 1) - G(1, 2)), wy = 0.25 * (G(0, 2) - G(2, 0)),
+                 wz = 0.25 * (G(1, 0) - G(0, 1));
+    Mat3 W;
+    W << 0, -wz, wy, wz, 0, -wx, -wy, wx, 0;
+    const Mat3 R = Mat3::Identity() + (2.0 / (1.0 + wx * wx + wy * wy + wz * wz)) * (W + W * W);
+    const Mat3 sr = R * from_voigt(pts.stress[i]) * R.transpose();
+    const double de[6] = {G(0, 0),
+                          G(1, 1),
+                          G(2, 2),
+                          0.5 * (G(0, 1) + G(1, 0)),
+                          0.5 * (G(1, 2) + G(2, 1)),
+                          0.5 * (G(0, 2) + G(2, 0))};
+    const double lam_tr = lambda * (de[0] + de[1] + de[2]);
+    double t[6] = {sr(0, 0) + lam_tr + 2.0 * mu * de[0], sr(1, 1) + lam_tr + 2.0 * mu * de[1],
+                   sr(2, 2) + lam_tr + 2.0 * mu * de[2], sr(0, 1) + 2.0 * mu * de[3],
+                   sr(1, 2) + 2.0 * mu * de[4],          sr(0, 2) + 2.0 * mu * de[5]};
+    const double p = (t[0] + t[1] + t[2]) / 3.0;
+    double dev[6] = {t[0] - p, t[1] - p, t[2] - p, t[3], t[4], t[5]};
+    const double q_tr =
+        std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2] +
+                         2.0 * (dev[3] * dev[3] + dev[4] * dev[4] + dev[5] * dev[5])));
+    // The scalar history after the 9 slots of F - I, at the finite-strain
+    // layout's offsets (kHypoelasticShift).
+    double* hist = s + kHypoelasticShift;
+    const Flow f = hard.solve(q_tr, 3.0 * mu, hist, pts.dt);
+    if (f.deps > 0) {
+      const double scale = 1.0 - 3.0 * mu * f.deps / q_tr;
+      for (double& d : dev) d *= scale;
+      hard.commit(hist, f);
+    }
+    Vec6& out = pts.stress[i];
+    out << dev[0] + p, dev[1] + p, dev[2] + p, dev[3], dev[4], dev[5];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) s[3 * r + c] = H1(r, c);
+    const double norm = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] +
+                                  2.0 * (out[3] * out[3] + out[4] * out[4] + out[5] * out[5]));
+    pts.wave_speed[i] = std::sqrt((modulus + 2.0 * norm) * j1 / el.rho);
+  }
+}
+
 // The equation of state of a model, its rho0 the model's density (0 in the
 // parameters reads as the density; any other value must be it).
 std::optional<MieGruneisen> make_eos(const char* model, double density,
@@ -305,9 +399,20 @@ std::optional<MieGruneisen> make_eos(const char* model, double density,
   MieGruneisenParams q = *p;
   if (q.rho0 == 0) q.rho0 = density;
   if (q.rho0 != density)
-    detail::reject(model, "eos.rho0", q.rho0, "the density " + std::to_string(density) +
-                                                  " (kg/m^3) or 0");
+    detail::reject(model, "eos.rho0", q.rho0,
+                   "the density " + std::to_string(density) + " (kg/m^3) or 0");
   return MieGruneisen(q);
+}
+
+// The formulation and its state shift; hypoelastic with an eos is not built.
+void set_formulation(const char* model, PlasticFormulation f, bool eos, PlasticFormulation& out,
+                     int& shift) {
+  if (f == PlasticFormulation::hypoelastic && eos)
+    throw std::invalid_argument(std::string(model) +
+                                ": formulation hypoelastic with an eos is not implemented (use "
+                                "the finite_strain formulation, the default, with an eos)");
+  out = f;
+  shift = f == PlasticFormulation::hypoelastic ? kHypoelasticShift : 0;
 }
 
 // The bound at F = I with the EOS bulk term: rho c^2 = rho0 c0^2 + 4/3 mu
@@ -333,6 +438,7 @@ J2Plasticity::J2Plasticity(const J2PlasticityParams& p) {
   yield_ = p.yield;
   hardening_ = p.hardening;
   eos_ = make_eos(model, p.density, p.eos);
+  set_formulation(model, p.formulation, eos_.has_value(), formulation_, shift_);
 }
 
 double J2Plasticity::reference_wave_speed() const {
@@ -341,7 +447,9 @@ double J2Plasticity::reference_wave_speed() const {
 
 void J2Plasticity::update(const PointSpan& pts) const {
   const LinearHardening hard{yield_, hardening_};
-  if (eos_)
+  if (formulation_ == PlasticFormulation::hypoelastic)
+    hypoelastic_return("J2Plasticity", {rho_, lambda_, mu_}, hard, state_size(), pts);
+  else if (eos_)
     radial_return<true>("J2Plasticity", {rho_, lambda_, mu_}, hard, kStateSize + 1, &*eos_,
                         kInternalEnergy, pts);
   else
@@ -375,6 +483,7 @@ JohnsonCook::JohnsonCook(const JohnsonCookParams& p) : p_(p) {
   lambda_ = l.lambda;
   mu_ = l.mu;
   eos_ = make_eos(model, p.density, p.eos);
+  set_formulation(model, p.formulation, eos_.has_value(), formulation_, shift_);
 }
 
 double JohnsonCook::reference_wave_speed() const {
@@ -391,7 +500,9 @@ double JohnsonCook::flow_stress(double eps_p, double rate, double temperature) c
 
 void JohnsonCook::update(const PointSpan& pts) const {
   const JohnsonCookFlow flow{p_, rho_ * p_.specific_heat};
-  if (eos_)
+  if (formulation_ == PlasticFormulation::hypoelastic)
+    hypoelastic_return("JohnsonCook", {rho_, lambda_, mu_}, flow, state_size(), pts);
+  else if (eos_)
     radial_return<true>("JohnsonCook", {rho_, lambda_, mu_}, flow, kStateSize + 1, &*eos_,
                         kInternalEnergy, pts);
   else

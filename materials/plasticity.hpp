@@ -50,6 +50,24 @@
 
 namespace impact::materials {
 
+// How the elastic part is integrated (a contract addition, README.md):
+// - finite_strain (the default): the exponential-map return above, Hencky
+//   elasticity on b_e, objective at any rotation, exactly hyperelastic in
+//   an elastic history; one eigen-decomposition per point and step.
+// - hypoelastic: the Cauchy stress integrated in its Jaumann rate with the
+//   incrementally objective rotation of Hughes & Winget (IJNME 15 (1980)
+//   1862-1867), sigma^{n+1} = R sigma^n R^T + C : d eps, and the
+//   small-strain radial return on it (the update OpenRadioss and LS-DYNA run
+//   by default). About 4x cheaper per point (no eigen-decomposition, no
+//   logarithms). What it gives up: the elastic part is not hyperelastic (a
+//   closed elastic strain cycle can leave stress and dissipate or create
+//   energy at second order in the strain), the Jaumann rate oscillates under
+//   large elastic shear (Dienes 1979), and the yield condition is on the
+//   Cauchy stress; for metals, whose elastic strains stay below 1%, none of
+//   this shows (the Taylor bar agrees with the finite-strain form within
+//   the reference band, tests/verification). Details in plasticity.cpp.
+enum class PlasticFormulation { finite_strain, hypoelastic };
+
 // sigma_y = yield + hardening * eps_p (linear isotropic hardening, Pa).
 struct J2PlasticityParams {
   double density = 0, young = 0, poisson = 0;
@@ -58,7 +76,14 @@ struct J2PlasticityParams {
   // The pressure from an equation of state instead of Hencky's; its rho0
   // must be `density` (0 reads as `density`).
   std::optional<MieGruneisenParams> eos = {};
+  PlasticFormulation formulation = PlasticFormulation::finite_strain;
 };
+
+// The state of the hypoelastic formulation: F^n - I (9 doubles, row-major)
+// where the finite-strain one keeps C_p^-1 - I (6), every later slot moved
+// by kHypoelasticShift; the accessors below account for it. With an eos the
+// hypoelastic formulation is refused (std::invalid_argument): not built yet.
+inline constexpr int kHypoelasticShift = 3;
 
 class J2Plasticity {
  public:
@@ -73,7 +98,8 @@ class J2Plasticity {
 
   explicit J2Plasticity(const J2PlasticityParams& p);
   double density() const { return rho_; }
-  int state_size() const { return eos_ ? kStateSize + 1 : kStateSize; }
+  int state_size() const { return (eos_ ? kStateSize + 1 : kStateSize) + shift_; }
+  PlasticFormulation formulation() const { return formulation_; }
   // The equation of state, if any.
   const std::optional<MieGruneisen>& eos() const { return eos_; }
   double lame_lambda() const { return lambda_; }
@@ -95,19 +121,23 @@ class J2Plasticity {
 
   // Accessors for output; `state` is the whole span, `point` its index.
   double equivalent_plastic_strain(std::span<const double> state, int point) const {
-    return state[static_cast<std::size_t>(point) * state_size() + kEquivalentPlasticStrain];
+    return state[static_cast<std::size_t>(point) * state_size() + kEquivalentPlasticStrain +
+                 shift_];
   }
   double plastic_work(std::span<const double> state, int point) const {
-    return state[static_cast<std::size_t>(point) * state_size() + kPlasticWork];
+    return state[static_cast<std::size_t>(point) * state_size() + kPlasticWork + shift_];
   }
   // E (J/m^3 of reference volume) with an eos, 0 without.
   double internal_energy(std::span<const double> state, int point) const {
-    return eos_ ? state[static_cast<std::size_t>(point) * state_size() + kInternalEnergy] : 0.0;
+    return eos_ ? state[static_cast<std::size_t>(point) * state_size() + kInternalEnergy + shift_]
+                : 0.0;
   }
 
  private:
   double rho_ = 0, lambda_ = 0, mu_ = 0, yield_ = 0, hardening_ = 0;
   std::optional<MieGruneisen> eos_;
+  PlasticFormulation formulation_ = PlasticFormulation::finite_strain;
+  int shift_ = 0;  // kHypoelasticShift when hypoelastic
 };
 
 // Johnson & Cook, Proc. 7th Int. Symp. on Ballistics, The Hague, 1983, 541-547:
@@ -127,6 +157,7 @@ struct JohnsonCookParams {
   double specific_heat = 0;          // J/(kg K), > 0
   double taylor_quinney = 0;         // fraction of plastic work turned into heat, in [0, 1]
   std::optional<MieGruneisenParams> eos = {};  // as J2PlasticityParams::eos
+  PlasticFormulation formulation = PlasticFormulation::finite_strain;
 };
 
 class JohnsonCook {
@@ -140,7 +171,8 @@ class JohnsonCook {
 
   explicit JohnsonCook(const JohnsonCookParams& p);
   double density() const { return rho_; }
-  int state_size() const { return eos_ ? kStateSize + 1 : kStateSize; }
+  int state_size() const { return (eos_ ? kStateSize + 1 : kStateSize) + shift_; }
+  PlasticFormulation formulation() const { return formulation_; }
   const std::optional<MieGruneisen>& eos() const { return eos_; }
   double lame_lambda() const { return lambda_; }
   double shear_modulus() const { return mu_; }
@@ -157,23 +189,27 @@ class JohnsonCook {
   double flow_stress(double eps_p, double rate, double temperature) const;
 
   double equivalent_plastic_strain(std::span<const double> state, int point) const {
-    return state[static_cast<std::size_t>(point) * state_size() + kEquivalentPlasticStrain];
+    return state[static_cast<std::size_t>(point) * state_size() + kEquivalentPlasticStrain +
+                 shift_];
   }
   double plastic_work(std::span<const double> state, int point) const {
-    return state[static_cast<std::size_t>(point) * state_size() + kPlasticWork];
+    return state[static_cast<std::size_t>(point) * state_size() + kPlasticWork + shift_];
   }
   double temperature(std::span<const double> state, int point) const {
     return p_.room_temperature +
-           state[static_cast<std::size_t>(point) * state_size() + kTemperatureRise];
+           state[static_cast<std::size_t>(point) * state_size() + kTemperatureRise + shift_];
   }
   double internal_energy(std::span<const double> state, int point) const {
-    return eos_ ? state[static_cast<std::size_t>(point) * state_size() + kInternalEnergy] : 0.0;
+    return eos_ ? state[static_cast<std::size_t>(point) * state_size() + kInternalEnergy + shift_]
+                : 0.0;
   }
 
  private:
   JohnsonCookParams p_;
   double rho_ = 0, lambda_ = 0, mu_ = 0;
   std::optional<MieGruneisen> eos_;
+  PlasticFormulation formulation_ = PlasticFormulation::finite_strain;
+  int shift_ = 0;  // as J2Plasticity
 };
 
 }  // namespace impact::materials

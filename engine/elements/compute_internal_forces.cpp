@@ -42,6 +42,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -56,12 +57,6 @@ namespace {
 
 using namespace kernel;
 
-// Hourglass base vectors are scaled to unit length on the parent element
-// (|h| = sqrt(8) in 3D, 2 in 2D). With that scaling the viscous form damps a
-// pure hourglass mode by about 2 kappa of its velocity per stable step
-// (16 kappa / 8 for a cube at dt = L / c), so kappa = 0.1 takes ~20% a step:
-// firm against hourglassing, far from the explicit limit (which is 2).
-constexpr double kInvSqrt8 = 0.35355339059327376220;
 
 // The work of the step on an element with an equation of state (the file
 // comment): known and strain from dx . f_e^n (w_old), the geometry G of
@@ -71,167 +66,6 @@ materials::PointWork step_work(double w_old, const Vec6& G, double qv, double V0
   w.known = 0.5 * (w_old - qv * (G[0] + G[1] + G[2])) / V0;
   w.strain = (0.5 / V0) * G;
   return w;
-}
-
-void hex8_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
-                ChunkResult& res) {
-  const auto& mat = m.materials[b.material];
-  const double rho0 = materials::density(mat);
-  const bool eos = materials::has_eos(mat);
-  const int n = e1 - e0;
-  double dv[kChunk][24];
-  double vol[kChunk];
-  double divv[kChunk];
-  materials::PointWork work[kChunk];  // eos only
-  double q_eos[kChunk] = {};          // eos only: q, computed before the update
-  const Vec3* X = m.state.x.data();
-  const Vec3* V = m.state.v.data();
-
-  for (int k = 0; k < n; ++k) {
-    const int e = e0 + k;
-    const int* c = &b.conn[8 * e];
-    double x[8], y[8], z[8];
-    gather_corners(X, c, 8, x, y, z);
-    double* d = dv[k];
-    vol[k] = hex8::volume_gradient(x, y, z, d, d + 8, d + 16);
-    const double* g0 = &b.grad0[24 * e];
-    Mat3 F = Mat3::Zero();
-    double div = 0;
-    for (int i = 0; i < 8; ++i) {
-      const Vec3& xi = X[c[i]];
-      const Vec3 b0(g0[i], g0[8 + i], g0[16 + i]);
-      F += xi * b0.transpose();
-      const Vec3& vi = V[c[i]];
-      div += vi.x() * d[i] + vi.y() * d[8 + i] + vi.z() * d[16 + i];
-    }
-    b.F[e] = F;
-    divv[k] = vol[k] > 0 ? div / vol[k] : 0;
-    if (!(vol[k] > 0) && res.inverted < 0) {
-      res.inverted = e;
-      res.inverted_volume = vol[k];
-    }
-    if (eos && vol[k] > 0) {
-      // dx_I = dt v_I; dx . f_e^n from the corner slots of the last pass;
-      // G (Voigt, shear doubled) with dx . f_e^{n+1} = sigma_tot : G for
-      // f_I = sigma_tot . dV/dx_I (the force loop below).
-      const Vec3* fo = &m.corner_f_int[b.corner_offset + 8 * static_cast<std::size_t>(e)];
-      double w_old = 0;
-      Vec6 G = Vec6::Zero();
-      for (int i = 0; i < 8; ++i) {
-        const Vec3 u = dt_prev * V[c[i]];
-        const double ax = d[i], ay = d[8 + i], az = d[16 + i];
-        w_old += u.dot(fo[i]);
-        G[0] += u.x() * ax;
-        G[1] += u.y() * ay;
-        G[2] += u.z() * az;
-        G[3] += u.x() * ay + u.y() * ax;
-        G[4] += u.y() * az + u.z() * ay;
-        G[5] += u.x() * az + u.z() * ax;
-      }
-      const double L = vol[k] / hex8::max_face_area(x, y, z);
-      const double rho = rho0 * b.volume0[e] / vol[k];
-      q_eos[k] = bulk_viscosity(rho, L, b.wave_speed[e], divv[k], q);
-      work[k] = step_work(w_old, G, q_eos[k], b.volume0[e]);
-    }
-  }
-
-  // The step lengths in a loop of their own: each is a chain of dependent
-  // square roots and divisions, which independent iterations overlap and
-  // the long force loop below would not.
-  double length[kChunk];
-  for (int k = 0; k < n; ++k)
-    length[k] = vol[k] > 0 ? stable_length_3d(dv[k], dv[k] + 8, dv[k] + 16, 8, vol[k],
-                                              b.mass_factor[e0 + k])
-                           : 0.0;
-
-  update_material(mat, b, e0, n, dt_prev, eos ? work : nullptr);
-
-  const double kappa = b.hourglass.coefficient;
-  const auto hg_model = b.hourglass.model;
-  for (int k = 0; k < n; ++k) {
-    const int e = e0 + k;
-    const int* c = &b.conn[8 * e];
-    Vec3* fi = &m.corner_f_int[b.corner_offset + 8 * static_cast<std::size_t>(e)];
-    Vec3* fh = &m.corner_f_hg[b.corner_offset + 8 * static_cast<std::size_t>(e)];
-    const double Ve = vol[k];
-    if (!(Ve > 0)) {
-      for (int i = 0; i < 8; ++i) fi[i] = fh[i] = Vec3::Zero();
-      b.dt_element[e] = 0;
-      continue;
-    }
-    const double* d = dv[k];
-    double x[8], y[8], z[8];
-    gather_corners(X, c, 8, x, y, z);
-    const double rho = rho0 * b.volume0[e] / Ve;
-    const double cs = b.wave_speed[e];
-    const double L = length[k];
-    const double ev = divv[k];
-    double qv = 0;
-    if (eos) {
-      record_step(L, cs, ev, q, b, e, res);
-      qv = q_eos[k];
-    } else {
-      qv = bulk_viscosity_and_step(rho, L, cs, ev, q, b, e, res);
-    }
-
-    const Vec6& s = b.stress[e];
-    const double sxx = s[0] - qv, syy = s[1] - qv, szz = s[2] - qv;
-    const double sxy = s[3], syz = s[4], sxz = s[5];
-    for (int i = 0; i < 8; ++i) {
-      const double ax = d[i], ay = d[8 + i], az = d[16 + i];
-      fi[i] = Vec3(sxx * ax + sxy * ay + sxz * az, sxy * ax + syy * ay + syz * az,
-                   sxz * ax + syz * ay + szz * az);
-    }
-
-    if (hg_model == HourglassDef::Model::none || kappa == 0) {
-      for (int i = 0; i < 8; ++i) fh[i] = Vec3::Zero();
-      continue;
-    }
-    // gamma_aI = h_aI - (sum_J h_aJ x_J) . b_I, with b_I = dV/dx_I / V.
-    double gamma[4][8];
-    const double inv_v = 1.0 / Ve;
-    for (int a = 0; a < 4; ++a) {
-      const auto& h = hex8::kHourglass[a];
-      double hx = 0, hy = 0, hz = 0;
-      for (int i = 0; i < 8; ++i) {
-        hx += h[i] * x[i];
-        hy += h[i] * y[i];
-        hz += h[i] * z[i];
-      }
-      for (int i = 0; i < 8; ++i)
-        gamma[a][i] = kInvSqrt8 * (h[i] - inv_v * (hx * d[i] + hy * d[8 + i] + hz * d[16 + i]));
-    }
-    double qdot[4][3] = {};
-    for (int a = 0; a < 4; ++a)
-      for (int i = 0; i < 8; ++i) {
-        const Vec3& vi = V[c[i]];
-        qdot[a][0] += gamma[a][i] * vi.x();
-        qdot[a][1] += gamma[a][i] * vi.y();
-        qdot[a][2] += gamma[a][i] * vi.z();
-      }
-    double Qa[4][3];
-    if (hg_model == HourglassDef::Model::viscous) {
-      const double cv = kappa * rho * cs * std::cbrt(Ve * Ve) / 4.0;
-      for (int a = 0; a < 4; ++a)
-        for (int j = 0; j < 3; ++j) Qa[a][j] = cv * qdot[a][j];
-    } else {
-      double bb = 0;
-      for (int i = 0; i < 24; ++i) bb += d[i] * d[i];
-      bb *= inv_v * inv_v;
-      const double cstiff = kappa * rho * cs * cs * Ve * bb / 8.0;
-      double* hq = &b.hg_force[12 * static_cast<std::size_t>(e)];
-      for (int a = 0; a < 4; ++a)
-        for (int j = 0; j < 3; ++j) {
-          hq[3 * a + j] += cstiff * qdot[a][j] * dt_prev;
-          Qa[a][j] = hq[3 * a + j];
-        }
-    }
-    for (int i = 0; i < 8; ++i) {
-      Vec3 f = Vec3::Zero();
-      for (int a = 0; a < 4; ++a) f += gamma[a][i] * Vec3(Qa[a][0], Qa[a][1], Qa[a][2]);
-      fh[i] = f;
-    }
-  }
 }
 
 void quad4_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
@@ -391,7 +225,38 @@ void quad4_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coef
 
 }  // namespace
 
+namespace {
+std::atomic<Hex8Kernel> g_hex8_kernel{Hex8Kernel::automatic};
+
+using Hex8Chunk = void (*)(Model&, ElementBatch&, int, int, double, Coefficients, ChunkResult&);
+Hex8Chunk hex8_kernel() {
+  switch (g_hex8_kernel.load(std::memory_order_relaxed)) {
+    case Hex8Kernel::scalar:
+      return hex8_chunk_scalar;
+    case Hex8Kernel::portable:
+      return hex8_chunk_portable;
+    case Hex8Kernel::automatic:
+    case Hex8Kernel::avx2:
+      break;
+  }
+  return avx2_supported() ? hex8_chunk_avx2 : hex8_chunk_portable;
+}
+}  // namespace
+
+bool kernel::avx2_supported() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+
+void set_hex8_kernel(Hex8Kernel k) { g_hex8_kernel.store(k, std::memory_order_relaxed); }
+
+const char* hex8_kernel_name() {
+  const Hex8Chunk k = hex8_kernel();
+  return k == hex8_chunk_scalar ? "scalar" : (k == hex8_chunk_avx2 ? "avx2" : "portable");
+}
+
 ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace& ws) {
+  const Hex8Chunk hex8 = hex8_kernel();
   const Coefficients q{m.def.bulk_viscosity.linear, m.def.bulk_viscosity.quadratic};
   const double thickness = m.def.thickness;
   ElementCheck out;
@@ -408,7 +273,7 @@ ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace&
       switch (b.type) {
         case ElementType::hex8:
           if (b.points == 1)
-            hex8_chunk(m, b, e0, e1, dt_prev, q, res[ci]);
+            hex8(m, b, e0, e1, dt_prev, q, res[ci]);
           else
             hex8_full_chunk(m, b, e0, e1, dt_prev, q, res[ci]);
           break;

@@ -29,6 +29,15 @@ struct ElementWorkspace {
   std::vector<kernel::ChunkResult> chunks;
 };
 
+// Which build of the one-point hex8 kernel runs (hex8_lanes.hpp): the
+// fastest the processor has (automatic, the default), or one named, for
+// the tests and benchmarks that compare them (avx2 falls back to portable
+// where the processor lacks it). Set it before a run, not during one.
+enum class Hex8Kernel { automatic, scalar, portable, avx2 };
+void set_hex8_kernel(Hex8Kernel k);
+// The build that runs under the current setting ("scalar", "portable", "avx2").
+const char* hex8_kernel_name();
+
 // f_int (stress + bulk viscosity) and f_hg at x^n from v^{n-1/2}; element
 // stable steps. Parallel over elements, deterministic gather per node.
 ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace& ws);

@@ -220,4 +220,16 @@ void tri3_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coeff
 void hex8_full_chunk(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
                      ChunkResult& res);
 
+// The one-point hex8 kernel (hex8_lanes.hpp) in its three builds: four
+// lanes with the build's instruction set (portable), four with AVX2 (only
+// where avx2_supported()), one lane (scalar, the reference). All three give
+// bitwise the same forces, steps and states.
+void hex8_chunk_portable(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
+                         ChunkResult& res);
+void hex8_chunk_avx2(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
+                     ChunkResult& res);
+void hex8_chunk_scalar(Model& m, ElementBatch& b, int e0, int e1, double dt_prev, Coefficients q,
+                       ChunkResult& res);
+bool avx2_supported();
+
 }  // namespace impact::kernel

@@ -17,78 +17,11 @@ double shape(int i, const double* p) {
   return (1 + c[0] * p[0]) * (1 + c[1] * p[1]) * (1 + c[2] * p[2]) / 8;
 }
 
-// A_IJK x 12 by Simpson's rule in integers (exact: the integrand has degree
-// <= 2 in each natural coordinate). Shape-function gradients are scaled by 8
-// and the 1/3 Simpson weights by 3, so A_IJK = S / (512 * 27); the non-zero
-// entries are all +-1/12 (checked below), so only the sign of S is kept.
-constexpr int simpson_sign(int i, int j, int k) {
-  const int w[3] = {1, 4, 1};
-  long s = 0;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      for (int c = 0; c < 3; ++c) {
-        const int p[3] = {a - 1, b - 1, c - 1};
-        long g[3][3];
-        const int ids[3] = {i, j, k};
-        for (int r = 0; r < 3; ++r) {
-          const auto& q = kCorner[ids[r]];
-          const long fx = 1 + q[0] * p[0], fy = 1 + q[1] * p[1], fz = 1 + q[2] * p[2];
-          g[r][0] = q[0] * fy * fz;
-          g[r][1] = fx * q[1] * fz;
-          g[r][2] = fx * fy * q[2];
-        }
-        const long det = g[0][0] * (g[1][1] * g[2][2] - g[1][2] * g[2][1]) -
-                         g[0][1] * (g[1][0] * g[2][2] - g[1][2] * g[2][0]) +
-                         g[0][2] * (g[1][0] * g[2][1] - g[1][1] * g[2][0]);
-        s += w[a] * w[b] * w[c] * det;
-      }
-  // 12 * A = 12 s / (512 * 27) must be 0 or +-1.
-  if (s != 0 && 12 * s != 512 * 27 && 12 * s != -512 * 27) throw "unexpected hex8 volume coefficient";
-  return s > 0 ? 1 : (s < 0 ? -1 : 0);
-}
-
-// The pairs (J < K) that appear, and per node I its 9 terms (pair, sign):
-// dV/dx_I = (1/12) sum sign * (y_J z_K - y_K z_J), cyclically for y and z.
-struct Table {
-  int pairs = 0;
-  int pj[28] = {}, pk[28] = {};
-  int term_pair[8][9] = {};
-  int term_sign[8][9] = {};
-};
-
-constexpr Table make_table() {
-  Table t;
-  int pair_id[8][8] = {};
-  for (auto& row : pair_id)
-    for (int& v : row) v = -1;
-  for (int i = 0; i < 8; ++i) {
-    int n = 0;
-    for (int j = 0; j < 8; ++j)
-      for (int k = j + 1; k < 8; ++k) {
-        const int sg = simpson_sign(i, j, k);
-        if (sg == 0) continue;
-        if (pair_id[j][k] < 0) {
-          pair_id[j][k] = t.pairs;
-          t.pj[t.pairs] = j;
-          t.pk[t.pairs] = k;
-          ++t.pairs;
-        }
-        if (n >= 9) throw "more than 9 terms per node";
-        t.term_pair[i][n] = pair_id[j][k];
-        t.term_sign[i][n] = sg;
-        ++n;
-      }
-    if (n != 9) throw "fewer than 9 terms per node";
-  }
-  return t;
-}
-
-constexpr Table kTable = make_table();
-
 }  // namespace
 
 double volume_gradient(const double* x, const double* y, const double* z, double* dvdx,
                        double* dvdy, double* dvdz) {
+  constexpr const VolumeTable& kTable = kVolumeTable;
   constexpr int np = kTable.pairs;
   double cx[np], cy[np], cz[np];
 #pragma GCC unroll 32

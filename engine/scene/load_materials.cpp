@@ -21,11 +21,13 @@ const std::vector<ModelKeys> kModelKeys{
     {"neo_hookean", {"model", "density", "young", "poisson"}},
     {"mooney_rivlin", {"model", "density", "c10", "c01", "bulk"}},
     {"ogden", {"model", "density", "mu", "alpha", "bulk"}},
-    {"j2_plasticity", {"model", "density", "young", "poisson", "yield", "hardening", "eos"}},
+    {"j2_plasticity",
+     {"model", "density", "young", "poisson", "yield", "hardening", "eos", "formulation"}},
     {"rigid", {"model", "density"}},
     {"johnson_cook",
      {"model", "density", "young", "poisson", "A", "B", "n", "C", "m", "reference_strain_rate",
-      "melt_temperature", "room_temperature", "specific_heat", "taylor_quinney", "eos"}},
+      "melt_temperature", "room_temperature", "specific_heat", "taylor_quinney", "eos",
+      "formulation"}},
 };
 
 // eos: {model: mie_gruneisen, c0, s, gamma0} (README.md, contract
@@ -159,6 +161,15 @@ void SceneReader::read_materials(const Value& v) {
       mat.bulk = m.get("bulk").positive();
     }
     if (auto x = m.find("eos")) mat.eos = read_eos(*x);
+    // formulation (j2_plasticity, johnson_cook; README.md, contract
+    // additions): finite_strain (default) or hypoelastic, materials/plasticity.hpp.
+    if (auto x = m.find("formulation")) {
+      mat.formulation = x->choice("formulation", {"finite_strain", "hypoelastic"});
+      if (mat.formulation == "hypoelastic" && mat.eos)
+        x->fail(
+            "formulation hypoelastic does not take an eos yet (the finite_strain "
+            "formulation, the default, does)");
+    }
     s_.materials.push_back(mat);
   }
 }

@@ -85,6 +85,8 @@ struct MaterialDef {
   double bulk = 0;
   // j2_plasticity, johnson_cook: the pressure from an equation of state
   std::optional<EosDef> eos = {};
+  // j2_plasticity, johnson_cook: finite_strain | hypoelastic
+  std::string formulation = "finite_strain";
   SourceRef where;
 };
 

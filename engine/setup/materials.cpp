@@ -21,12 +21,17 @@ materials::Material make_material(const MaterialDef& d) {
     if (d.model == "ogden") return materials::Ogden({d.density, d.mu, d.alpha, d.bulk});
     std::optional<materials::MieGruneisenParams> eos;
     if (d.eos) eos = materials::MieGruneisenParams{d.density, d.eos->c0, d.eos->s, d.eos->gamma0};
+    const auto formulation = d.formulation == "hypoelastic"
+                                 ? materials::PlasticFormulation::hypoelastic
+                                 : materials::PlasticFormulation::finite_strain;
     if (d.model == "j2_plasticity")
-      return materials::J2Plasticity({d.density, d.young, d.poisson, d.yield, d.hardening, eos});
+      return materials::J2Plasticity(
+          {d.density, d.young, d.poisson, d.yield, d.hardening, eos, formulation});
     if (d.model == "johnson_cook")
       return materials::JohnsonCook({d.density, d.young, d.poisson, d.A, d.B, d.n, d.C, d.m,
                                      d.reference_strain_rate, d.melt_temperature,
-                                     d.room_temperature, d.specific_heat, d.taylor_quinney, eos});
+                                     d.room_temperature, d.specific_heat, d.taylor_quinney, eos,
+                                     formulation});
     // The loader takes `eos` on the two models above only.
     if (d.eos) throw SceneError(d.eos->where, "model '" + d.model + "' cannot take an eos");
   } catch (const std::invalid_argument& e) {
