@@ -337,36 +337,65 @@ void hypoelastic_return(const char* model, const Elasticity& el, const Hardening
   for (std::size_t i = 0; i < n; ++i) {
     double* s = pts.state.data() + i * ss;
     const Mat3& F1 = pts.F[i];
-    Mat3 H0;  // F0 - I
-    H0 << s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8];
     const double j1 = det3(F1);
     if (!(j1 > 0)) {
       detail::set_nan(pts.stress[i], pts.wave_speed[i]);
       continue;
     }
-    Mat3 H1 = F1;
-    for (int k = 0; k < 3; ++k) H1(k, k) -= 1.0;
-    const Mat3 dF = H1 - H0;
-    const Mat3 Fm = Mat3::Identity() + 0.5 * (H0 + H1);
-    const Mat3 G = dF * inverse(Fm, det3(Fm));
-    // omega / 2 as the vector w (omega x = w x x), and R by Rodrigues' form
+    // Written out on plain arrays (row-major, [3 r + c]): Eigen's 3x3
+    // products with their temporaries cost 2x this per point (measured,
+    // bench_taylor).
+    double h1[9], dF[9], fm[9];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) h1[3 * r + c] = F1(r, c) - (r == c ? 1.0 : 0.0);
+    for (int k = 0; k < 9; ++k) {
+      dF[k] = h1[k] - s[k];
+      fm[k] = 0.5 * (s[k] + h1[k]);
+    }
+    fm[0] += 1.0;
+    fm[4] += 1.0;
+    fm[8] += 1.0;
+    // Fm^-1 = adj(Fm) / det Fm.
+    const double a00 = fm[4] * fm[8] - fm[5] * fm[7], a01 = fm[2] * fm[7] - fm[1] * fm[8],
+                 a02 = fm[1] * fm[5] - fm[2] * fm[4];
+    const double a10 = fm[5] * fm[6] - fm[3] * fm[8], a11 = fm[0] * fm[8] - fm[2] * fm[6],
+                 a12 = fm[2] * fm[3] - fm[0] * fm[5];
+    const double a20 = fm[3] * fm[7] - fm[4] * fm[6], a21 = fm[1] * fm[6] - fm[0] * fm[7],
+                 a22 = fm[0] * fm[4] - fm[1] * fm[3];
+    const double inv_det = 1.0 / (fm[0] * a00 + fm[1] * a10 + fm[2] * a20);
+    const double inv[9] = {a00 * inv_det, a01 * inv_det, a02 * inv_det,
+                           a10 * inv_det, a11 * inv_det, a12 * inv_det,
+                           a20 * inv_det, a21 * inv_det, a22 * inv_det};
+    double G[9];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        G[3 * r + c] = dF[3 * r] * inv[c] + dF[3 * r + 1] * inv[3 + c] + dF[3 * r + 2] * inv[6 + c];
+    // omega / 2 as the vector w (omega x = w x x), and R by the Cayley form
     // of (I - W)^-1 (I + W): R = I + 2 / (1 + |w|^2) (W + W^2).
-    const double wx = 0.25 * (G(2, 1) - G(1, 2)), wy = 0.25 * (G(0, 2) - G(2, 0)),
-                 wz = 0.25 * (G(1, 0) - G(0, 1));
-    Mat3 W;
-    W << 0, -wz, wy, wz, 0, -wx, -wy, wx, 0;
-    const Mat3 R = Mat3::Identity() + (2.0 / (1.0 + wx * wx + wy * wy + wz * wz)) * (W + W * W);
-    const Mat3 sr = R * from_voigt(pts.stress[i]) * R.transpose();
-    const double de[6] = {G(0, 0),
-                          G(1, 1),
-                          G(2, 2),
-                          0.5 * (G(0, 1) + G(1, 0)),
-                          0.5 * (G(1, 2) + G(2, 1)),
-                          0.5 * (G(0, 2) + G(2, 0))};
+    const double wx = 0.25 * (G[7] - G[5]), wy = 0.25 * (G[2] - G[6]), wz = 0.25 * (G[3] - G[1]);
+    const double f = 2.0 / (1.0 + wx * wx + wy * wy + wz * wz);
+    // W + W^2 with W = [0 -wz wy; wz 0 -wx; -wy wx 0], W^2 = w w^T - |w|^2 I.
+    const double ww = wx * wx + wy * wy + wz * wz;
+    const double R[9] = {
+        1.0 + f * (wx * wx - ww), f * (wx * wy - wz),       f * (wx * wz + wy),
+        f * (wy * wx + wz),       1.0 + f * (wy * wy - ww), f * (wy * wz - wx),
+        f * (wz * wx - wy),       f * (wz * wy + wx),       1.0 + f * (wz * wz - ww)};
+    const Vec6& s0 = pts.stress[i];
+    const double S[9] = {s0[0], s0[3], s0[5], s0[3], s0[1], s0[4], s0[5], s0[4], s0[2]};
+    // sigma_r = R S R^T, its six components: RS = R S first.
+    double RS[9];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        RS[3 * r + c] = R[3 * r] * S[c] + R[3 * r + 1] * S[3 + c] + R[3 * r + 2] * S[6 + c];
+    auto rot = [&](int r, int c) {
+      return RS[3 * r] * R[3 * c] + RS[3 * r + 1] * R[3 * c + 1] + RS[3 * r + 2] * R[3 * c + 2];
+    };
+    const double de[6] = {
+        G[0], G[4], G[8], 0.5 * (G[1] + G[3]), 0.5 * (G[5] + G[7]), 0.5 * (G[2] + G[6])};
     const double lam_tr = lambda * (de[0] + de[1] + de[2]);
-    double t[6] = {sr(0, 0) + lam_tr + 2.0 * mu * de[0], sr(1, 1) + lam_tr + 2.0 * mu * de[1],
-                   sr(2, 2) + lam_tr + 2.0 * mu * de[2], sr(0, 1) + 2.0 * mu * de[3],
-                   sr(1, 2) + 2.0 * mu * de[4],          sr(0, 2) + 2.0 * mu * de[5]};
+    double t[6] = {rot(0, 0) + lam_tr + 2.0 * mu * de[0], rot(1, 1) + lam_tr + 2.0 * mu * de[1],
+                   rot(2, 2) + lam_tr + 2.0 * mu * de[2], rot(0, 1) + 2.0 * mu * de[3],
+                   rot(1, 2) + 2.0 * mu * de[4],          rot(0, 2) + 2.0 * mu * de[5]};
     const double p = (t[0] + t[1] + t[2]) / 3.0;
     double dev[6] = {t[0] - p, t[1] - p, t[2] - p, t[3], t[4], t[5]};
     const double q_tr =
@@ -375,16 +404,15 @@ void hypoelastic_return(const char* model, const Elasticity& el, const Hardening
     // The scalar history after the 9 slots of F - I, at the finite-strain
     // layout's offsets (kHypoelasticShift).
     double* hist = s + kHypoelasticShift;
-    const Flow f = hard.solve(q_tr, 3.0 * mu, hist, pts.dt);
-    if (f.deps > 0) {
-      const double scale = 1.0 - 3.0 * mu * f.deps / q_tr;
+    const Flow fl = hard.solve(q_tr, 3.0 * mu, hist, pts.dt);
+    if (fl.deps > 0) {
+      const double scale = 1.0 - 3.0 * mu * fl.deps / q_tr;
       for (double& d : dev) d *= scale;
-      hard.commit(hist, f);
+      hard.commit(hist, fl);
     }
     Vec6& out = pts.stress[i];
     out << dev[0] + p, dev[1] + p, dev[2] + p, dev[3], dev[4], dev[5];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) s[3 * r + c] = H1(r, c);
+    for (int k = 0; k < 9; ++k) s[k] = h1[k];
     const double norm = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] +
                                   2.0 * (out[3] * out[3] + out[4] * out[4] + out[5] * out[5]));
     pts.wave_speed[i] = std::sqrt((modulus + 2.0 * norm) * j1 / el.rho);
