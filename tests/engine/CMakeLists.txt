@@ -12,6 +12,7 @@ impact_add_test(test_frame_writer output/test_frame_writer.cpp impact_frames VTK
 impact_add_test(test_elements elements/test_elements.cpp impact_engine)
 impact_add_test(test_stable_step elements/test_stable_step.cpp impact_engine)
 impact_add_test(test_internal_forces elements/test_internal_forces.cpp impact_engine)
+impact_add_test(test_hex8_lanes elements/test_hex8_lanes.cpp impact_engine)
 impact_add_test(test_run run/test_run.cpp impact_engine)
 impact_add_test(test_cli cli/test_cli.cpp impact_engine)
 target_compile_definitions(test_cli PRIVATE IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

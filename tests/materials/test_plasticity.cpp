@@ -901,5 +901,67 @@ TEST(PlasticityWithEos, RefusesMissingWorkAndStopsPastTheLimitingCompression) {
   EXPECT_TRUE(std::isnan(cc));
 }
 
+// ---------------------------------------------------------------- hypoelastic formulation
+
+J2Plasticity hypo_copper() {
+  J2PlasticityParams p{kRho, kE, kNu, kYield, kH};
+  p.formulation = PlasticFormulation::hypoelastic;
+  return J2Plasticity(p);
+}
+
+// Uniaxial stress along fixed axes: the hypoelastic form integrates the
+// strain increment sym(G) on the mid-step configuration, the midpoint rule
+// for d ln l = dl / l, and returns on the Cauchy stress with the moduli of
+// the log-strain closed form above, so sigma_hypo = tau of that form but
+// for the midpoint rule: per step (d e)^3 / 12 of log strain, over n steps
+// n (d e)^3 / 12, relative to e = n d e that is (d e)^2 / 12 = 8.3e-8 at
+// d e = 1e-3. Measured 8.33e-8. Bound 1.2e-7; G on the start configuration
+// instead of the mid-step one would be d e / 2 = 5e-4, a wrong modulus 1e-2.
+TEST(Hypoelastic, UniaxialStressIsTheBilinearClosedFormToTheMidpointRule) {
+  const J2Plasticity m = hypo_copper();
+  EXPECT_EQ(m.state_size(), J2Plasticity::kStateSize + kHypoelasticShift);
+  for (double e_end : {0.3, -0.3}) {
+    const UniaxialRun<J2Plasticity> r = run_uniaxial(m, ramp(0, e_end, 300), 1e-7);
+    double worst = 0;
+    for (std::size_t k = 0; k < r.e.size(); ++k) {
+      const double tau = bilinear_tau(r.e[k]);
+      worst = std::max(worst, std::abs(r.sigma[k][0] - tau) / std::abs(tau));
+      // eps_p from the shifted slot: the closed form's e - tau / E, to the
+      // midpoint rule's absolute log-strain error, n (d e)^3 / 12 = 2.5e-8
+      // at the end (bound 3e-8).
+      const double eps_p = std::max(0.0, std::abs(r.e[k]) - std::abs(tau) / kE);
+      EXPECT_NEAR(r.eps_p[k], eps_p, 3e-8) << "step " << k;
+    }
+    std::printf("hypoelastic uniaxial to e = %+.1f: max |sigma - tau| / |tau| = %.2e\n", e_end,
+                worst);
+    EXPECT_LT(worst, 1.2e-7);
+  }
+}
+
+// Hughes & Winget: for a rigid rotation F1 = Q F0 the step's G is the
+// Cayley form of Q exactly, so R = Q and d eps = 0: the stress rotates as
+// Q sigma Q^T, to rounding (1e-15 relative per step; 1e-12 over the 9
+// steps of 10 degrees leaves a 100x margin), and nothing yields.
+TEST(Hypoelastic, RigidRotationRotatesTheStressExactly) {
+  const J2Plasticity m = hypo_copper();
+  Point<J2Plasticity> p(m);
+  const Mat3 U = diag(1.002, 0.9995, 1.0);  // elastic: 234 MPa of axial stress
+  p.step(U, 1e-7);
+  const Mat3 s0 = from_voigt(p.stress);
+  for (int k = 1; k <= 9; ++k) {
+    const Mat3 Q = rotation(Eigen::Vector3d(1, 2, 3), k * M_PI / 18);
+    p.step(Q * U, 1e-7);
+    const Mat3 expected = Q * s0 * Q.transpose();
+    EXPECT_LT((from_voigt(p.stress) - expected).norm(), 1e-12 * s0.norm()) << "step " << k;
+  }
+  EXPECT_EQ(p.eps_p(), 0.0);
+}
+
+TEST(Hypoelastic, RefusesAnEquationOfState) {
+  J2PlasticityParams p{kRho, kE, kNu, kYield, kH, MieGruneisenParams{kRho, 3940, 1.49, 2.0}};
+  p.formulation = PlasticFormulation::hypoelastic;
+  EXPECT_THROW(J2Plasticity{p}, std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace impact::materials

@@ -68,6 +68,16 @@ TEST(TaylorBar, ThreeD) {
                                       "bodies.0.mesh.cells.axial=45"}));
 }
 
+// The same mesh with the hypoelastic J2 update (formulation: hypoelastic,
+// materials/plasticity.hpp): the same bounds; measured 21.524 mm / 7.315 mm
+// against 21.534 / 7.309 for the finite-strain update (-0.05% / +0.08%),
+// 9,766 steps against 9,654, at 0.6x its cost per element-cycle.
+TEST(TaylorBar, ThreeDHypoelastic) {
+  check(run_taylor("taylor_3d.yaml", {"output.frames=0", "bodies.0.mesh.cells.radial=6",
+                                      "bodies.0.mesh.cells.axial=45",
+                                      "materials.copper.formulation=hypoelastic"}));
+}
+
 // The same mesh with hex8_full (2x2x2 points, F-bar; no hourglass control):
 // measured 21.527 mm / 7.25 mm (+0.36% / +1.2%), 9,094 steps (dt down to
 // 4.2e-9 s as the face crushes), max |energy error| 1.8e-4. It costs about

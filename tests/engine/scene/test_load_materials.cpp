@@ -372,5 +372,27 @@ TEST_F(SceneLoader, AKeyOfAnotherModelIsNamedAsSuch) {
                "unknown key for model: j2_plasticity (did you mean 'yield'?)");
 }
 
+// formulation: finite_strain (default) | hypoelastic on the two plastic
+// models (README.md, contract additions); hypoelastic with an eos refused.
+TEST_F(SceneLoader, FormulationReadsItsTwoValuesAndRefusesOthers) {
+  EXPECT_EQ(load_scene(write(with_material(kJ2))).materials.at(0).formulation, "finite_strain");
+  const std::string hypo = "    formulation: hypoelastic\n";
+  EXPECT_EQ(load_scene(write(with_material(kJ2 + hypo))).materials.at(0).formulation,
+            "hypoelastic");
+  EXPECT_EQ(load_scene(write(with_material(kJohnsonCook + hypo))).materials.at(0).formulation,
+            "hypoelastic");
+  const std::string bad = with_material(kJ2 + "    formulation: lagrangian\n");
+  EXPECT_ERROR(error_of(bad), at(line_with(bad, "formulation:")) + "materials.steel.formulation: ",
+               "unknown formulation 'lagrangian'");
+  const std::string with_eos = with_material(kJ2 + kEos + hypo);
+  EXPECT_ERROR(error_of(with_eos),
+               at(line_with(with_eos, "formulation:")) + "materials.steel.formulation: ",
+               "formulation hypoelastic does not take an eos yet");
+  const std::string elastic = with_material(kLinear + hypo);
+  EXPECT_ERROR(error_of(elastic),
+               at(line_with(elastic, "formulation:")) + "materials.steel.formulation: ",
+               "not a key of model 'linear_elastic'");
+}
+
 }  // namespace
 }  // namespace impact::scene_test
