@@ -25,6 +25,10 @@ struct ContactWorkspace {
   // (body-local), and the facet edges already taken this step.
   std::vector<char> ball_touched;
   std::vector<std::pair<int, int>> ball_edges;
+  // detect_contacts, a body against an analytic surface: per candidate node
+  // (ContactPair::candidates) its projection and whether it is active.
+  std::vector<SurfacePoint> surface_points;
+  std::vector<char> surface_active;
   // solve_contacts: the impulse of each contact.
   std::vector<Vec3> impulses;
   // Contacts against analytic surfaces only: the contacts by slave node.

@@ -12,6 +12,9 @@
 // whose contact point c + R n solve_contacts' lever arms take. The ball's
 // velocity there is V* + omega* x (+-R n), from its prediction; its centre
 // also meets the body's large facets (detect_ball).
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <span>
 #include <utility>
@@ -141,16 +144,33 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
     if (pair.kind != ContactPair::Kind::surface) continue;
     const Body& surf = m.bodies[pair.b];
     const double radius = slave.ball_radius;
-    for (int i = slave.first_node; i < slave.first_node + slave.node_count; ++i) {
-      const auto& c = m.info.constraint[i];
-      if (c[0] && c[1] && c[2]) continue;  // fully constrained: nothing to solve
-      SurfacePoint sp = surf.surface.project(s.x[i]);
-      sp.gap -= radius;
-      const Vec3 v =
-          radius > 0 ? ball_point_velocity(m, i, -radius * sp.normal) : Vec3(s.v_star[i]);
-      const double un = (v - surf.velocity).dot(sp.normal);
-      if (sp.gap + st.dt_next * un < 0) out.push_back({p, i, sp.normal, sp.gap, surf.velocity});
-    }
+    // The candidates in parallel (each writes its own slot), then the
+    // active ones in candidate order: the same contacts, in the same order,
+    // for any thread count.
+    const std::vector<int>& nodes = pair.candidates;
+    const int n = static_cast<int>(nodes.size());
+    ws.surface_points.resize(nodes.size());
+    ws.surface_active.resize(nodes.size());
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+      for (int k = r.begin(); k < r.end(); ++k) {
+        const int i = nodes[k];
+        const auto& c = m.info.constraint[i];
+        ws.surface_active[k] = 0;
+        if (c[0] && c[1] && c[2]) continue;  // fully constrained: nothing to solve
+        SurfacePoint sp = surf.surface.project(s.x[i]);
+        sp.gap -= radius;
+        const Vec3 v =
+            radius > 0 ? ball_point_velocity(m, i, -radius * sp.normal) : Vec3(s.v_star[i]);
+        const double un = (v - surf.velocity).dot(sp.normal);
+        ws.surface_points[k] = sp;
+        ws.surface_active[k] = sp.gap + st.dt_next * un < 0;
+      }
+    });
+    for (int k = 0; k < n; ++k)
+      if (ws.surface_active[k]) {
+        const SurfacePoint& sp = ws.surface_points[k];
+        out.push_back({p, nodes[k], sp.normal, sp.gap, surf.velocity});
+      }
   }
 }
 

@@ -179,6 +179,12 @@ struct ContactPair {
   // node ids, -1 padded), which it meets between their nodes
   // (detect_contacts.cpp).
   std::vector<std::array<int, 4>> ball_facets;
+  // Kind::surface: the nodes of body a that can meet the surface, ascending
+  // (global ids): its boundary nodes (an interior node reaches the surface
+  // only through an inverted element, which stops the run) that are not
+  // fully constrained; every node of a body without elements (a ball).
+  // detect_contacts visits these alone (the bar: 2,754 of 17,138 nodes).
+  std::vector<int> candidates;
   int a = 0;
   int b = 0;
   double mu = 0;  // Coulomb coefficient (mu1 when orthotropic)

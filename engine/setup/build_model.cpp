@@ -53,6 +53,20 @@ std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& d
   return out;
 }
 
+// ContactPair::candidates of a body against an analytic surface.
+std::vector<int> surface_candidates(const Model& m, const Body& body) {
+  std::vector<char> on(body.node_count, body.batches.empty() ? 1 : 0);
+  if (!body.batches.empty())
+    for (const auto& f : body_boundary(m, body).facets)
+      for (int k = 0; k < 4 && f[k] >= 0; ++k) on[f[k]] = 1;
+  std::vector<int> nodes;
+  for (int i = 0; i < body.node_count; ++i) {
+    const auto& c = m.info.constraint[body.first_node + i];
+    if (on[i] && !(c[0] && c[1] && c[2])) nodes.push_back(body.first_node + i);
+  }
+  return nodes;
+}
+
 }  // namespace
 
 AnalyticSurface make_surface(const ShapeDef& shape) {
@@ -316,6 +330,7 @@ Model build_model(const SceneDef& def) {
       p.kind = ContactPair::Kind::surface;
       p.a = a_def ? a : b;
       p.b = a_def ? b : a;
+      p.candidates = surface_candidates(m, m.bodies[p.a]);
     } else {
       throw SceneError(cd.where, "contact between '" + cd.a + "' and '" + cd.b +
                                      "': two analytic surfaces cannot touch anything");
