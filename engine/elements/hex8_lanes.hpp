@@ -28,6 +28,7 @@
 //   3. per group: bulk viscosity and the element step, the corner forces
 //      sigma . dV/dx_I and the hourglass forces, scattered to the corner slots.
 #include <cmath>
+#include <cstring>
 
 #include "elements/element_kernel.hpp"
 #include "elements/hex8.hpp"
@@ -180,15 +181,21 @@ struct ChunkArrays {
   double vol[kChunk], divv[kChunk], length[kChunk];
 };
 
+// Whole groups of W at a time (kChunk is a multiple of W, so a group never
+// passes the end of a chunk array): one vector load or store each. The
+// lanes past the chunk's last element hold its repeat, never read as a
+// result. (A store of only the n live lanes was a variable-length memcpy,
+// 6% of the step, measured with perf on the Taylor bar.)
+static_assert(kChunk % 4 == 0);
 template <class D>
 inline D load(const double* a, int k) {
   D r;
-  for (int l = 0; l < lanes<D>(); ++l) lane(r, l) = a[k + l];
+  std::memcpy(&r, a + k, sizeof(D));
   return r;
 }
 template <class D>
-inline void store(double* a, int k, D v, int n) {
-  for (int l = 0; l < n; ++l) a[k + l] = lane(v, l);
+inline void store(double* a, int k, D v) {
+  std::memcpy(a + k, &v, sizeof(D));
 }
 
 // Pass 1 for elements k0 .. k0 + n of the chunk (n <= W; the lanes past n
@@ -245,10 +252,10 @@ void geometry(Model& m, ElementBatch& b, int e0, int k0, int n, ChunkArrays& a,
   }
   const D length = 2 * vol / vsqrt(kf * largest_eigenvalue_bound(g00, g11, g22, g01, g12, g02));
   const int k = k0;
-  store(a.vol, k, vol, n);
-  store(a.divv, k, select(live, div / vol, zero), n);
-  store(a.length, k, select(live, length, zero), n);
-  for (int i = 0; i < 24; ++i) store(a.dv[i], k, d[i], n);
+  store(a.vol, k, vol);
+  store(a.divv, k, select(live, div / vol, zero));
+  store(a.length, k, select(live, length, zero));
+  for (int i = 0; i < 24; ++i) store(a.dv[i], k, d[i]);
   for (int l = 0; l < n; ++l) {
     Mat3& Fe = b.F[e0 + k + l];
     for (int r = 0; r < 3; ++r)
@@ -268,14 +275,14 @@ void geometry(Model& m, ElementBatch& b, int e0, int k0, int n, ChunkArrays& a,
     D qx = zero, qy = zero, qz = zero;
     for (int i = 0; i < 8; ++i) {
       const D gm = kInvSqrt8 * (hv[i] - inv_v * (hx * d[i] + hy * d[8 + i] + hz * d[16 + i]));
-      store(a.gamma[8 * h + i], k, gm, n);
+      store(a.gamma[8 * h + i], k, gm);
       qx += gm * vx[i];
       qy += gm * vy[i];
       qz += gm * vz[i];
     }
-    store(a.qdot[3 * h], k, qx, n);
-    store(a.qdot[3 * h + 1], k, qy, n);
-    store(a.qdot[3 * h + 2], k, qz, n);
+    store(a.qdot[3 * h], k, qx);
+    store(a.qdot[3 * h + 1], k, qy);
+    store(a.qdot[3 * h + 2], k, qz);
   }
 }
 
