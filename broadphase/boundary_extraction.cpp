@@ -4,6 +4,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace impact::broadphase {
 namespace {
@@ -41,6 +42,23 @@ Facet sorted_key(Facet f) {
 }
 
 }  // namespace
+
+std::span<const Facet> local_faces(VolumeType t) {
+  static const auto table = [](const int (*f)[4], int n) {
+    std::vector<Facet> v;
+    for (int i = 0; i < n; ++i) v.push_back({f[i][0], f[i][1], f[i][2], f[i][3]});
+    return v;
+  };
+  static const std::vector<Facet> hex = table(kHexFaces, 6), tet = table(kTetFaces, 4),
+                                  quad = table(kQuadEdges, 4), tri = table(kTriEdges, 3);
+  switch (t) {
+    case VolumeType::hex8: return hex;
+    case VolumeType::tet4: return tet;
+    case VolumeType::quad4: return quad;
+    case VolumeType::tri3: return tri;
+  }
+  return {};
+}
 
 int nodes_per_element(VolumeType t) {
   switch (t) {

@@ -19,6 +19,11 @@ enum class VolumeType { hex8, tet4, quad4, tri3 };
 
 int nodes_per_element(VolumeType t);
 
+// The local faces (3D) or edges (2D) of an element family, each as 4 local
+// corner ids padded with -1, in the order (and orientation) extract_boundary
+// uses.
+std::span<const Facet> local_faces(VolumeType t);
+
 // Facets are listed by element, then by local face number, so the output
 // depends only on the connectivity. facet_element and facet_side are filled.
 // Throws std::invalid_argument on a connectivity whose size is not a multiple

@@ -4,6 +4,9 @@
 // engine cannot solve yet) are SceneErrors that name the scene's line.
 #include "setup/build_model.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -53,12 +56,48 @@ std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& d
   return out;
 }
 
-// ContactPair::candidates of a body against an analytic surface.
+// ContactPair::candidates of a body against an analytic surface. A node is
+// on the boundary when one of the element faces through it belongs to one
+// element only; each node decides from the faces of its own elements (the
+// node-to-corner lists), in parallel, without the mesh-wide face sort of
+// extract_boundary (whose peak is 250 bytes per element: measured +251 MB of
+// peak memory on a 1M-element box when this used it).
 std::vector<int> surface_candidates(const Model& m, const Body& body) {
   std::vector<char> on(body.node_count, body.batches.empty() ? 1 : 0);
+  auto node_on_boundary = [&](int i, std::vector<broadphase::Facet>& faces) {
+    faces.clear();
+    for (int k = m.node_corner_start[i]; k < m.node_corner_start[i + 1]; ++k) {
+      const std::size_t slot = m.corner_of_node[k];
+      for (int bi : body.batches) {
+        const ElementBatch& b = m.batches[bi];
+        if (slot < b.corner_offset || slot >= b.corner_offset + b.conn.size()) continue;
+        const std::size_t e = (slot - b.corner_offset) / b.npe;
+        const int corner = static_cast<int>((slot - b.corner_offset) % b.npe);
+        for (const broadphase::Facet& f : broadphase::local_faces(boundary_type(b.type))) {
+          if (std::find(f.begin(), f.end(), corner) == f.end()) continue;
+          broadphase::Facet key{-1, -1, -1, -1};
+          for (int q = 0; q < 4 && f[q] >= 0; ++q) key[q] = b.conn[e * b.npe + f[q]];
+          std::sort(key.begin(), key.end());
+          faces.push_back(key);
+        }
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    for (std::size_t a = 0; a < faces.size();) {
+      std::size_t z = a + 1;
+      while (z < faces.size() && faces[z] == faces[a]) ++z;
+      if (z - a == 1) return true;  // a face of one element
+      a = z;
+    }
+    return false;
+  };
   if (!body.batches.empty())
-    for (const auto& f : body_boundary(m, body).facets)
-      for (int k = 0; k < 4 && f[k] >= 0; ++k) on[f[k]] = 1;
+    tbb::parallel_for(tbb::blocked_range<int>(0, body.node_count, 1024),
+                      [&](const tbb::blocked_range<int>& r) {
+                        std::vector<broadphase::Facet> faces;
+                        for (int local = r.begin(); local < r.end(); ++local)
+                          on[local] = node_on_boundary(body.first_node + local, faces);
+                      });
   std::vector<int> nodes;
   for (int i = 0; i < body.node_count; ++i) {
     const auto& c = m.info.constraint[body.first_node + i];

@@ -21,6 +21,7 @@ impact_add_test(test_boundary_conditions step/test_boundary_conditions.cpp impac
 impact_add_test(test_contact_geometry contact/test_contact_geometry.cpp impact_engine)
 impact_add_test(test_mortar contact/test_mortar.cpp impact_engine)
 impact_add_test(test_contact_laws contact/test_contact_laws.cpp impact_engine)
+impact_add_test(test_surface_candidates contact/test_surface_candidates.cpp impact_engine)
 foreach(t test_mesh_readers test_read_gmsh test_read_vtk)
   impact_add_test(${t} mesh/${t}.cpp impact_mesh
     VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
