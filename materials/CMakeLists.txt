@@ -15,3 +15,4 @@ target_link_libraries(impact_materials PUBLIC Eigen3::Eigen PRIVATE impact_warni
 # errno is never read; the roots are the same IEEE ones. -Wno-psabi: the
 # 32-byte vectors pass between inline functions of that file only.
 set_source_files_properties(sym_eigen.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
+set_source_files_properties(plasticity.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

@@ -77,6 +77,7 @@
 #include <string>
 
 #include "kinematics.hpp"
+#include "lanes.hpp"
 #include "parameters.hpp"
 #include "sym_eigen.hpp"
 #include "wave_speed.hpp"
@@ -324,6 +325,78 @@ void radial_return(const char* model, const Elasticity& el, const Hardening& har
 // largest principal |sigma|, which is below the Frobenius norm |sigma|:
 //   c^2 = (lambda + 2 mu + 2 |sigma|) / rho,  rho = rho0 / J,
 // an upper bound (for copper at 400 MPa it is 0.2% above the elastic speed).
+// Steps 1-3 (the trial stress) for four points at once, lane l of each
+// array the point l (lanes.hpp): F^n - I (h0, row-major), F^{n+1} - I (h1)
+// and sigma^n (s, Voigt) in, the trial stress t (Voigt) out. Built for the
+// default target and AVX2 (target_clones); every lane does the scalar
+// operations in the scalar order, so a point's trial is bitwise the same
+// in any lane and on either build (the Taylor bar's history byte-identical
+// to the point-by-point code's). Measured with perf on the 3D Taylor bar,
+// 1 thread: the update's samples 1,167 -> 753 (-35%).
+struct HypoTrial {
+  double h0[9][4], h1[9][4], s[6][4];
+  double t[6][4];
+};
+
+__attribute__((target_clones("avx2", "default"))) void hypoelastic_trial(HypoTrial& h,
+                                                                         double lambda,
+                                                                         double mu) {
+  using detail::ld;
+  using detail::v4;
+  v4 dF[9], fm[9];
+  for (int k = 0; k < 9; ++k) {
+    const v4 a = ld(h.h0[k]), b = ld(h.h1[k]);
+    dF[k] = b - a;
+    fm[k] = 0.5 * (a + b);
+  }
+  fm[0] += 1.0;
+  fm[4] += 1.0;
+  fm[8] += 1.0;
+  // Fm^-1 = adj(Fm) / det Fm.
+  const v4 a00 = fm[4] * fm[8] - fm[5] * fm[7], a01 = fm[2] * fm[7] - fm[1] * fm[8],
+           a02 = fm[1] * fm[5] - fm[2] * fm[4];
+  const v4 a10 = fm[5] * fm[6] - fm[3] * fm[8], a11 = fm[0] * fm[8] - fm[2] * fm[6],
+           a12 = fm[2] * fm[3] - fm[0] * fm[5];
+  const v4 a20 = fm[3] * fm[7] - fm[4] * fm[6], a21 = fm[1] * fm[6] - fm[0] * fm[7],
+           a22 = fm[0] * fm[4] - fm[1] * fm[3];
+  const v4 inv_det = 1.0 / (fm[0] * a00 + fm[1] * a10 + fm[2] * a20);
+  const v4 inv[9] = {a00 * inv_det, a01 * inv_det, a02 * inv_det, a10 * inv_det, a11 * inv_det,
+                     a12 * inv_det, a20 * inv_det, a21 * inv_det, a22 * inv_det};
+  v4 G[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      G[3 * r + c] = dF[3 * r] * inv[c] + dF[3 * r + 1] * inv[3 + c] + dF[3 * r + 2] * inv[6 + c];
+  // omega / 2 as the vector w (omega x = w x x), and R by the Cayley form
+  // of (I - W)^-1 (I + W): R = I + 2 / (1 + |w|^2) (W + W^2), with
+  // W = [0 -wz wy; wz 0 -wx; -wy wx 0] and W^2 = w w^T - |w|^2 I.
+  const v4 wx = 0.25 * (G[7] - G[5]), wy = 0.25 * (G[2] - G[6]), wz = 0.25 * (G[3] - G[1]);
+  const v4 f = 2.0 / (1.0 + wx * wx + wy * wy + wz * wz);
+  const v4 ww = wx * wx + wy * wy + wz * wz;
+  const v4 R[9] = {1.0 + f * (wx * wx - ww), f * (wx * wy - wz),       f * (wx * wz + wy),
+                   f * (wy * wx + wz),       1.0 + f * (wy * wy - ww), f * (wy * wz - wx),
+                   f * (wz * wx - wy),       f * (wz * wy + wx),       1.0 + f * (wz * wz - ww)};
+  const v4 s0 = ld(h.s[0]), s1 = ld(h.s[1]), s2 = ld(h.s[2]), s3 = ld(h.s[3]), s4 = ld(h.s[4]),
+           s5 = ld(h.s[5]);
+  const v4 S[9] = {s0, s3, s5, s3, s1, s4, s5, s4, s2};
+  // sigma_r = R S R^T, its six components: RS = R S first.
+  v4 RS[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      RS[3 * r + c] = R[3 * r] * S[c] + R[3 * r + 1] * S[3 + c] + R[3 * r + 2] * S[6 + c];
+  auto rot = [&](int r, int c) {
+    return RS[3 * r] * R[3 * c] + RS[3 * r + 1] * R[3 * c + 1] + RS[3 * r + 2] * R[3 * c + 2];
+  };
+  const v4 de[6] = {G[0], G[4], G[8], 0.5 * (G[1] + G[3]), 0.5 * (G[5] + G[7]),
+                    0.5 * (G[2] + G[6])};
+  const v4 lam_tr = lambda * (de[0] + de[1] + de[2]);
+  detail::st(h.t[0], rot(0, 0) + lam_tr + 2.0 * mu * de[0]);
+  detail::st(h.t[1], rot(1, 1) + lam_tr + 2.0 * mu * de[1]);
+  detail::st(h.t[2], rot(2, 2) + lam_tr + 2.0 * mu * de[2]);
+  detail::st(h.t[3], rot(0, 1) + 2.0 * mu * de[3]);
+  detail::st(h.t[4], rot(1, 2) + 2.0 * mu * de[4]);
+  detail::st(h.t[5], rot(0, 2) + 2.0 * mu * de[5]);
+}
+
 template <class Hardening>
 void hypoelastic_return(const char* model, const Elasticity& el, const Hardening& hard, int ss,
                         const PointSpan& pts) {
@@ -334,88 +407,52 @@ void hypoelastic_return(const char* model, const Elasticity& el, const Hardening
                                 std::to_string(pts.state.size()) + " doubles, expected " +
                                 std::to_string(n * static_cast<std::size_t>(ss)));
   const double lambda = el.lambda, mu = el.mu, modulus = el.lambda + 2.0 * el.mu;
-  for (std::size_t i = 0; i < n; ++i) {
-    double* s = pts.state.data() + i * ss;
-    const Mat3& F1 = pts.F[i];
-    const double j1 = det3(F1);
-    if (!(j1 > 0)) {
-      detail::set_nan(pts.stress[i], pts.wave_speed[i]);
-      continue;
+  HypoTrial h;
+  for (std::size_t i0 = 0; i0 < n; i0 += 4) {
+    const int m = static_cast<int>(std::min<std::size_t>(4, n - i0));
+    // The lanes past the span's end repeat its last point (computed, not kept).
+    for (int l = 0; l < 4; ++l) {
+      const std::size_t i = i0 + std::min(l, m - 1);
+      const double* s = pts.state.data() + i * ss;
+      const Mat3& F1 = pts.F[i];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          h.h0[3 * r + c][l] = s[3 * r + c];
+          h.h1[3 * r + c][l] = F1(r, c) - (r == c ? 1.0 : 0.0);
+        }
+      for (int k = 0; k < 6; ++k) h.s[k][l] = pts.stress[i][k];
     }
-    // Written out on plain arrays (row-major, [3 r + c]): Eigen's 3x3
-    // products with their temporaries cost 2x this per point (measured,
-    // bench_taylor).
-    double h1[9], dF[9], fm[9];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) h1[3 * r + c] = F1(r, c) - (r == c ? 1.0 : 0.0);
-    for (int k = 0; k < 9; ++k) {
-      dF[k] = h1[k] - s[k];
-      fm[k] = 0.5 * (s[k] + h1[k]);
+    hypoelastic_trial(h, lambda, mu);
+    for (int l = 0; l < m; ++l) {
+      const std::size_t i = i0 + l;
+      double* s = pts.state.data() + i * ss;
+      const double j1 = det3(pts.F[i]);
+      if (!(j1 > 0)) {
+        detail::set_nan(pts.stress[i], pts.wave_speed[i]);
+        continue;
+      }
+      const double t[6] = {h.t[0][l], h.t[1][l], h.t[2][l], h.t[3][l], h.t[4][l], h.t[5][l]};
+      const double p = (t[0] + t[1] + t[2]) / 3.0;
+      double dev[6] = {t[0] - p, t[1] - p, t[2] - p, t[3], t[4], t[5]};
+      const double q_tr =
+          std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2] +
+                           2.0 * (dev[3] * dev[3] + dev[4] * dev[4] + dev[5] * dev[5])));
+      // The scalar history after the 9 slots of F - I, at the finite-strain
+      // layout's offsets (kHypoelasticShift).
+      double* hist = s + kHypoelasticShift;
+      const Flow fl = hard.solve(q_tr, 3.0 * mu, hist, pts.dt);
+      if (fl.deps > 0) {
+        const double scale = 1.0 - 3.0 * mu * fl.deps / q_tr;
+        for (double& d : dev) d *= scale;
+        hard.commit(hist, fl);
+      }
+      Vec6& out = pts.stress[i];
+      out << dev[0] + p, dev[1] + p, dev[2] + p, dev[3], dev[4], dev[5];
+      for (int k = 0; k < 9; ++k) s[k] = h.h1[k][l];
+      const double norm = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] +
+                                    2.0 * (out[3] * out[3] + out[4] * out[4] + out[5] * out[5]));
+      pts.wave_speed[i] = std::sqrt((modulus + 2.0 * norm) * j1 / el.rho);
     }
-    fm[0] += 1.0;
-    fm[4] += 1.0;
-    fm[8] += 1.0;
-    // Fm^-1 = adj(Fm) / det Fm.
-    const double a00 = fm[4] * fm[8] - fm[5] * fm[7], a01 = fm[2] * fm[7] - fm[1] * fm[8],
-                 a02 = fm[1] * fm[5] - fm[2] * fm[4];
-    const double a10 = fm[5] * fm[6] - fm[3] * fm[8], a11 = fm[0] * fm[8] - fm[2] * fm[6],
-                 a12 = fm[2] * fm[3] - fm[0] * fm[5];
-    const double a20 = fm[3] * fm[7] - fm[4] * fm[6], a21 = fm[1] * fm[6] - fm[0] * fm[7],
-                 a22 = fm[0] * fm[4] - fm[1] * fm[3];
-    const double inv_det = 1.0 / (fm[0] * a00 + fm[1] * a10 + fm[2] * a20);
-    const double inv[9] = {a00 * inv_det, a01 * inv_det, a02 * inv_det,
-                           a10 * inv_det, a11 * inv_det, a12 * inv_det,
-                           a20 * inv_det, a21 * inv_det, a22 * inv_det};
-    double G[9];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        G[3 * r + c] = dF[3 * r] * inv[c] + dF[3 * r + 1] * inv[3 + c] + dF[3 * r + 2] * inv[6 + c];
-    // omega / 2 as the vector w (omega x = w x x), and R by the Cayley form
-    // of (I - W)^-1 (I + W): R = I + 2 / (1 + |w|^2) (W + W^2).
-    const double wx = 0.25 * (G[7] - G[5]), wy = 0.25 * (G[2] - G[6]), wz = 0.25 * (G[3] - G[1]);
-    const double f = 2.0 / (1.0 + wx * wx + wy * wy + wz * wz);
-    // W + W^2 with W = [0 -wz wy; wz 0 -wx; -wy wx 0], W^2 = w w^T - |w|^2 I.
-    const double ww = wx * wx + wy * wy + wz * wz;
-    const double R[9] = {
-        1.0 + f * (wx * wx - ww), f * (wx * wy - wz),       f * (wx * wz + wy),
-        f * (wy * wx + wz),       1.0 + f * (wy * wy - ww), f * (wy * wz - wx),
-        f * (wz * wx - wy),       f * (wz * wy + wx),       1.0 + f * (wz * wz - ww)};
-    const Vec6& s0 = pts.stress[i];
-    const double S[9] = {s0[0], s0[3], s0[5], s0[3], s0[1], s0[4], s0[5], s0[4], s0[2]};
-    // sigma_r = R S R^T, its six components: RS = R S first.
-    double RS[9];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        RS[3 * r + c] = R[3 * r] * S[c] + R[3 * r + 1] * S[3 + c] + R[3 * r + 2] * S[6 + c];
-    auto rot = [&](int r, int c) {
-      return RS[3 * r] * R[3 * c] + RS[3 * r + 1] * R[3 * c + 1] + RS[3 * r + 2] * R[3 * c + 2];
-    };
-    const double de[6] = {
-        G[0], G[4], G[8], 0.5 * (G[1] + G[3]), 0.5 * (G[5] + G[7]), 0.5 * (G[2] + G[6])};
-    const double lam_tr = lambda * (de[0] + de[1] + de[2]);
-    double t[6] = {rot(0, 0) + lam_tr + 2.0 * mu * de[0], rot(1, 1) + lam_tr + 2.0 * mu * de[1],
-                   rot(2, 2) + lam_tr + 2.0 * mu * de[2], rot(0, 1) + 2.0 * mu * de[3],
-                   rot(1, 2) + 2.0 * mu * de[4],          rot(0, 2) + 2.0 * mu * de[5]};
-    const double p = (t[0] + t[1] + t[2]) / 3.0;
-    double dev[6] = {t[0] - p, t[1] - p, t[2] - p, t[3], t[4], t[5]};
-    const double q_tr =
-        std::sqrt(1.5 * (dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2] +
-                         2.0 * (dev[3] * dev[3] + dev[4] * dev[4] + dev[5] * dev[5])));
-    // The scalar history after the 9 slots of F - I, at the finite-strain
-    // layout's offsets (kHypoelasticShift).
-    double* hist = s + kHypoelasticShift;
-    const Flow fl = hard.solve(q_tr, 3.0 * mu, hist, pts.dt);
-    if (fl.deps > 0) {
-      const double scale = 1.0 - 3.0 * mu * fl.deps / q_tr;
-      for (double& d : dev) d *= scale;
-      hard.commit(hist, fl);
-    }
-    Vec6& out = pts.stress[i];
-    out << dev[0] + p, dev[1] + p, dev[2] + p, dev[3], dev[4], dev[5];
-    for (int k = 0; k < 9; ++k) s[k] = h1[k];
-    const double norm = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] +
-                                  2.0 * (out[3] * out[3] + out[4] * out[4] + out[5] * out[5]));
-    pts.wave_speed[i] = std::sqrt((modulus + 2.0 * norm) * j1 / el.rho);
   }
 }
 

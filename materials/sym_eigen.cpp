@@ -1,5 +1,7 @@
 #include "sym_eigen.hpp"
 
+#include "lanes.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -7,19 +9,8 @@
 namespace impact::materials::detail {
 namespace {
 
-// The kLanes = 4 matrices as GCC vectors of four doubles: each operation
-// below is one instruction for all four lanes with AVX2 (two with SSE2),
-// the same IEEE operation per lane as the scalar code it replaced.
+// The kLanes = 4 matrices as GCC vectors of four doubles (lanes.hpp).
 static_assert(kLanes == 4);
-typedef double v4 __attribute__((vector_size(32)));
-typedef long long m4 __attribute__((vector_size(32)));
-
-inline v4 ld(const double* p) {
-  v4 r;
-  std::memcpy(&r, p, sizeof r);
-  return r;
-}
-inline void st(double* p, v4 v) { std::memcpy(p, &v, sizeof v); }
 inline v4 vsqrt(v4 a) {
   v4 r;
   for (int l = 0; l < 4; ++l) r[l] = __builtin_sqrt(a[l]);

@@ -1,0 +1,25 @@
+// Four doubles as one GCC vector (internal to materials/): the lane type of
+// the eigen-solver (sym_eigen.cpp) and of the hypoelastic trial stress
+// (plasticity.cpp). Each operation is one instruction for the four lanes
+// with AVX2 (the functions that use it are built for it too, with
+// target_clones), two with SSE2, and the same IEEE operation per lane as the
+// scalar code: lanes are bitwise independent of each other. The files that
+// include this are built with -Wno-psabi (vectors pass between their own
+// inline functions, never across a library boundary).
+#pragma once
+
+#include <cstring>
+
+namespace impact::materials::detail {
+
+typedef double v4 __attribute__((vector_size(32)));
+typedef long long m4 __attribute__((vector_size(32)));
+
+inline v4 ld(const double* p) {
+  v4 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void st(double* p, v4 v) { std::memcpy(p, &v, sizeof v); }
+
+}  // namespace impact::materials::detail
