@@ -1,5 +1,8 @@
 #include "cli/cli.hpp"
 
+#include <spawn.h>
+#include <unistd.h>
+#include <sys/wait.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
@@ -8,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -307,22 +311,37 @@ void describe(const Simulation& sim, std::ostream& out) {
       << fmt(bytes / 1048576.0, 3) << " MiB\n";
 }
 
-// Feeds the embedded plot script to Debian's python3 (the python3 on PATH may
-// be another interpreter that cannot see python3-matplotlib).
+// Runs the embedded plot script with Debian's python3 (the python3 on PATH
+// may be another interpreter that cannot see python3-matplotlib), without a
+// shell: posix_spawn with the argument vector {python3, -c, SCRIPT, DIR}, so
+// that nothing in DIR (a scene's output.dir) is ever read as a command. The
+// script sees sys.argv == ["-c", DIR]. A plot that cannot be drawn is an
+// output that cannot be written: the message says why, cli_main returns 4.
 bool plot_history(const std::string& dir, std::ostream& err) {
-  const std::string cmd = "/usr/bin/python3 - '" + dir + "'";
-  FILE* p = popen(cmd.c_str(), "w");
-  if (!p) {
-    err << "impact: --plot: cannot start /usr/bin/python3\n";
+  static const char* kPython = "/usr/bin/python3";
+  std::vector<std::string> args{kPython, "-c", kPlotScript, dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
+  if (rc != 0) {
+    err << "impact: --plot: cannot start " << kPython << ": " << std::strerror(rc)
+        << "; " << dir << "/history.png not written\n";
     return false;
   }
-  std::fputs(kPlotScript, p);
-  const int status = pclose(p);
-  if (status != 0) {
-    err << "impact: --plot: the plot script failed (is python3-matplotlib installed?)\n";
-    return false;
-  }
-  return true;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      err << "impact: --plot: lost the plot process: " << std::strerror(errno) << "\n";
+      return false;
+    }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  err << "impact: --plot: " << kPython << " (the plot script, demos/plot_history.py) "
+      << (WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                            : "was killed by signal " + std::to_string(WTERMSIG(status)))
+      << "; " << dir << "/history.png not written (is python3-matplotlib installed?)\n";
+  return false;
 }
 
 }  // namespace

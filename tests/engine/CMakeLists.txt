@@ -46,3 +46,7 @@ add_test(NAME test_include_order
 impact_add_test(test_allocations run/test_allocations.cpp impact_engine)
 impact_add_test(test_write_outputs output/test_write_outputs.cpp impact_engine)
 target_compile_definitions(test_write_outputs PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impact_add_test(test_reliability cli/test_reliability.cpp impact_engine)
+target_compile_definitions(test_reliability PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACT_BINARY="$<TARGET_FILE:impact>")
+add_dependencies(test_reliability impact)
