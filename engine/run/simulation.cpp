@@ -79,6 +79,20 @@ Simulation::Simulation(Model model, RunOptions options)
                                          "); set time_step.allow_unstable: true to run it anyway");
   }
   dt_initial_ = choose_step();
+  // A step so small that the run would never end (cfl 1e-300, a fixed
+  // 1e-300): refused with the count, as impact check estimates it from the
+  // first step (a lower bound: the step can fall as elements distort).
+  {
+    const double dt = ts.fixed ? *ts.fixed : ts.cfl * stable_step();
+    const double steps = std::ceil(model_.def.end_time / dt);
+    if (!(steps <= ts.max_steps)) {
+      const SourceRef& at = ts.fixed ? ts.fixed_where : ts.cfl_where.key.empty() ? ts.where : ts.cfl_where;
+      throw SceneError(at, "about " + fmt(steps) + " steps to end_time " +
+                               fmt(model_.def.end_time) + " s (step " + fmt(dt) +
+                               " s at the start), more than time_step.max_steps = " +
+                               fmt(ts.max_steps) + "; raise time_step.max_steps to run it");
+    }
+  }
   double e0 = 0;
   for (int i = 0; i < model_.state.size(); ++i)
     if (model_.rigid_of_node[i] < 0)

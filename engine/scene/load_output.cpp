@@ -9,6 +9,8 @@ const Names kFields{"displacement",   "velocity",    "acceleration", "stress",  
                     "plastic_strain", "temperature", "von_mises",    "pressure", "body"};
 const Names kBodyQuantities{"bbox", "velocity", "position", "energy", "angular_velocity"};
 const Names kPairQuantities{"normal_force", "tangential_force"};
+// The most history rows a run may write (end_time / history_interval).
+constexpr double kMaxHistoryRows = 1e8;
 
 }  // namespace
 
@@ -34,7 +36,16 @@ void SceneReader::read_output(const Map& root) {
       out.fields.push_back(name);
     }
   }
-  if (auto x = m.find("history_interval")) out.history_interval = x->positive();
+  if (auto x = m.find("history_interval")) {
+    out.history_interval = x->positive();
+    // A row is written per interval: a tiny interval is a run that never
+    // ends (1e-300 spun in the row loop) and a file without bound.
+    const double rows = s_.end_time / out.history_interval;
+    if (!(rows <= kMaxHistoryRows))
+      x->fail("gives " + number_text(rows) + " history rows over end_time " +
+              number_text(s_.end_time) + " s, more than the limit of " +
+              number_text(kMaxHistoryRows) + " rows: give a larger interval");
+  }
   if (auto x = m.find("probes")) {
     for (const Value& item : x->items()) {
       const ProbeDef p = read_probe(item);

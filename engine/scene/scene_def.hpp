@@ -40,8 +40,14 @@ struct TimeStepDef {
   double cfl = 0.9;
   std::optional<double> fixed;  // a fixed step instead of cfl * stable step
   bool allow_unstable = false;
+  // The most steps a run may take, as estimated from its first step
+  // (end_time / the first step): above it the run is refused when it is
+  // built (README "Additions": time_step.max_steps).
+  double max_steps = kDefaultMaxSteps;
+  static constexpr double kDefaultMaxSteps = 1e8;
   SourceRef where;
   SourceRef fixed_where;  // where `fixed` was written (or the --set that gave it)
+  SourceRef cfl_where = {};  // where `cfl` was written, if it was
 };
 
 // Bulk (artificial) viscosity, linear and quadratic coefficients.

@@ -153,13 +153,19 @@ void SceneReader::read_time_step(const Map& root) {
   t.where = root.where_of("time_step");
   const auto v = root.find("time_step");
   if (!v) return;
-  const Map m(*v, {"cfl", "fixed", "allow_unstable"});
+  const Map m(*v, {"cfl", "fixed", "allow_unstable", "max_steps"});
+  if (auto x = m.find("max_steps")) {
+    t.max_steps = x->positive();
+    if (t.max_steps != std::floor(t.max_steps) || t.max_steps < 1)
+      x->fail("expected a whole number of steps >= 1, got " + x->scalar());
+  }
   if (auto a = m.find("allow_unstable")) t.allow_unstable = a->boolean();
   const auto cfl = m.find("cfl");
   const auto fixed = m.find("fixed");
   if (cfl && fixed) fixed->fail("give either cfl or fixed, not both");
   if (cfl) {
     t.cfl = cfl->positive();
+    t.cfl_where = cfl->where();
     if (t.cfl > 1 && !t.allow_unstable)
       cfl->fail("must be <= 1, got " + cfl->scalar() +
                 " (above the stable step; set time_step.allow_unstable: true to run it anyway)");

@@ -38,46 +38,6 @@ namespace fs = std::filesystem;
 
 using namespace cli_test;  // the fixture is this file's vocabulary
 
-// Writes `scene` (SCENE_OUT -> DIR/scene_out) as DIR/bad.yaml, runs
-// `impact run bad.yaml --out DIR/out --quiet [extra...]` and checks the
-// bad-input contract: exit 2, `expected` in the error text, nothing written
-// (neither --out nor the scene's output.dir exists; bad.yaml alone in DIR).
-struct BadRun {
-  TempDir dir;
-  std::string file;
-  Outcome r;
-};
-
-void run_bad(BadRun& b, const std::string& scene, const std::vector<std::string>& extra = {}) {
-  b.file = (b.dir.path() / "bad.yaml").string();
-  {
-    std::ofstream(b.file) << replaced(scene, "SCENE_OUT", (b.dir.path() / "scene_out").string());
-  }
-  std::vector<std::string> args{"run", b.file, "--out", (b.dir.path() / "out").string(), "--quiet",
-                                "--threads", "1"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  b.r = cli(args);
-}
-
-void expect_nothing_written(const BadRun& b) {
-  EXPECT_FALSE(fs::exists(b.dir.path() / "out")) << "--out directory created for a bad input";
-  EXPECT_FALSE(fs::exists(b.dir.path() / "scene_out")) << "output.dir created for a bad input";
-  EXPECT_EQ(b.dir.entries(), std::vector<std::string>{"bad.yaml"}) << "files written beside the scene";
-}
-
-// The "FILE:LINE: KEY:" prefix of SCENE.md for a value of the scene file.
-std::string located(const BadRun& b, int line, const std::string& key) {
-  return b.file + ":" + std::to_string(line) + ": " + key + ":";
-}
-
-#define EXPECT_BAD_INPUT(b, needle)                                          \
-  do {                                                                        \
-    EXPECT_EQ((b).r.code, 2) << "err: " << (b).r.err;                         \
-    EXPECT_NE((b).r.err.find(needle), std::string::npos)                      \
-        << "expected '" << (needle) << "' in err:\n" << (b).r.err;            \
-    expect_nothing_written(b);                                                \
-  } while (0)
-
 // The base scene itself runs: the bad variants below fail for the one
 // change each makes, not for something else in kBase.
 TEST(CliBadInput, BaseSceneIsValid) {
