@@ -344,6 +344,18 @@ bool plot_history(const std::string& dir, std::ostream& err) {
   return false;
 }
 
+// "output folder DIR, given by --out" or "... by output.dir at FILE:LINE":
+// the setting to change when the folder cannot be written.
+std::string output_folder_origin(const Args& a, const Simulation& sim) {
+  std::string s = "output folder " + sim.output_dir() + ", given by ";
+  if (!a.out.empty()) return s + "--out";
+  const SourceRef& w = sim.model().def.output.dir_where;
+  if (!w.set_key.empty()) return s + "--set " + w.set_key;
+  s += "output.dir at " + w.file;
+  if (w.line > 0) s += ":" + std::to_string(w.line);
+  return s;
+}
+
 }  // namespace
 
 int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
@@ -385,6 +397,12 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     r = sim->run();
   } catch (const std::exception& e) {
     err << "impact: " << e.what() << "\n";
+    return 4;
+  }
+  if (r.exit_code == 4) {
+    err << "impact: cannot write the outputs: " << r.diagnostic << "\n  ("
+        << output_folder_origin(a, *sim)
+        << (r.summary_written ? "; summary.json says status output_failed)\n" : ")\n");
     return 4;
   }
   if (a.plot && !plot_history(sim->output_dir(), err)) return r.exit_code == 3 ? 3 : 4;

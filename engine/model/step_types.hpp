@@ -99,7 +99,7 @@ struct StepProfile {
 
 // What a run reports (summary.json, the CLI's exit status).
 struct RunResult {
-  std::string status = "completed";  // completed | unstable
+  std::string status = "completed";  // completed | unstable | output_failed
   std::string diagnostic;
   long steps = 0;
   double final_time = 0;
@@ -111,6 +111,7 @@ struct RunResult {
   int threads = 1;
   long contact_unconverged_steps = 0;  // steps whose contact sweeps ran out of budget
   int contact_max_sweeps = 0;
+  bool summary_written = false;  // summary.json was written (not when its folder could not be made)
 };
 
 }  // namespace impact

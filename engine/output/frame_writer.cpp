@@ -179,7 +179,7 @@ void rename_or_throw(const std::string& tmp, const std::string& path, const char
   fs::rename(tmp, path, ec);
   if (ec) {
     remove_quietly(tmp);
-    throw std::runtime_error(std::string(who) + "(" + path + "): cannot rename " + tmp +
+    throw OutputError(std::string(who) + "(" + path + "): cannot rename " + tmp +
                              " onto it: " + ec.message());
   }
 }
@@ -281,7 +281,7 @@ void write_vtu(const std::string& path, const FrameData& frame) {
     } else if (code != vtkErrorCode::NoError) {
       what += ": " + error_code_text(code);
     }
-    fail(path, what);
+    throw OutputError("write_vtu(" + path + "): " + what);
   }
   rename_or_throw(tmp, path, "write_vtu");
 }
@@ -321,7 +321,7 @@ void atomic_write_text(const std::string& path, const std::string& content) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw std::runtime_error("atomic_write_text(" + path + "): cannot open " + tmp + ": " +
+      throw OutputError("atomic_write_text(" + path + "): cannot open " + tmp + ": " +
                                std::strerror(errno));
     }
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
@@ -329,7 +329,7 @@ void atomic_write_text(const std::string& path, const std::string& content) {
     if (!out) {
       const int err = errno;
       remove_quietly(tmp);
-      throw std::runtime_error("atomic_write_text(" + path + "): cannot write " + tmp + ": " +
+      throw OutputError("atomic_write_text(" + path + "): cannot write " + tmp + ": " +
                                std::strerror(err));
     }
   }

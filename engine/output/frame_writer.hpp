@@ -4,11 +4,20 @@
 // model: it takes a FrameData that the engine fills.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace impact {
+
+// A file of the outputs could not be created or written (a full disk, a
+// folder that cannot be made): the run stops with exit status 4. The
+// message names the file and the system's reason.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct FrameArray {
   std::string name;
@@ -28,7 +37,8 @@ struct FrameData {
 };
 
 // Writes `path` (a .vtu) via `path + ".tmp"` and an atomic rename.
-// Throws std::runtime_error on failure.
+// Throws OutputError when the file cannot be written, std::runtime_error
+// for a malformed frame (the checks below).
 //
 // Checked before anything is written (the message names the path and the
 // fault): points a multiple of 3; nodes_per_cell matching vtk_cell_type
@@ -73,7 +83,7 @@ class PvdCollection {
 
 // Writes `content` to `path + ".tmp"`, then renames it onto `path` (atomic on
 // POSIX: readers see the old file or the new one, never a part). Throws
-// std::runtime_error naming the path on failure, leaving no .tmp behind.
+// OutputError naming the path on failure, leaving no .tmp behind.
 void atomic_write_text(const std::string& path, const std::string& content);
 
 }  // namespace impact

@@ -1,8 +1,10 @@
 #include "output/write_outputs.hpp"
 
 #include <Eigen/Dense>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -98,18 +100,29 @@ std::vector<std::string> history_columns(const Model& m) {
 
 OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
     : dir_(dir), quiet_(quiet) {
-  fs::create_directories(fs::path(dir) / "frames");
-  history_.open(fs::path(dir) / "history.csv");
-  if (!history_) throw std::runtime_error(dir + "/history.csv: cannot open for writing");
-  const auto cols = history_columns(m);
-  for (std::size_t k = 0; k < cols.size(); ++k) history_ << (k ? "," : "") << cols[k];
-  history_ << "\n";
+  std::error_code ec;
+  const fs::path frames = fs::path(dir) / "frames";
+  fs::create_directories(frames, ec);
+  if (ec) throw OutputError("cannot create the folder " + frames.string() + ": " + ec.message());
+  history_path_ = (fs::path(dir) / "history.csv").string();
   for (const Body& b : m.bodies) pvd_.emplace_back((fs::path(dir) / (b.name + ".pvd")).string());
   end_time_ = m.def.end_time;
   interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
   frames_total_ = m.def.output.frames;
   for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f);
   start_ = last_progress_ = std::chrono::steady_clock::now();
+}
+
+void OutputWriter::open_history(const Model& m) {
+  history_.open(history_path_);
+  if (!history_)
+    throw OutputError(history_path_ + ": cannot open for writing: " + std::strerror(errno));
+  const auto cols = history_columns(m);
+  for (std::size_t k = 0; k < cols.size(); ++k) history_ << (k ? "," : "") << cols[k];
+  history_ << "\n";
+  history_.flush();
+  if (!history_)
+    throw OutputError(history_path_ + ": cannot write the header: " + std::strerror(errno));
 }
 
 void OutputWriter::write(const StepView& sim, bool final) {
@@ -207,6 +220,8 @@ void OutputWriter::history_row(const StepView& sim) {
   row += '\n';
   history_.write(row.data(), static_cast<std::streamsize>(row.size()));
   history_.flush();
+  if (!history_)
+    throw OutputError(history_path_ + ": cannot write a row: " + std::strerror(errno));
 }
 
 void OutputWriter::frame(const StepView& sim) {

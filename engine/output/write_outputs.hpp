@@ -28,12 +28,15 @@ struct StepView {
 
 class OutputWriter {
  public:
-  // Creates DIR, DIR/frames, history.csv (with its header) and one .pvd per
-  // deformable body. Called only once the scene is known to be valid.
+  // Creates DIR and DIR/frames. Called only once the scene is known to be
+  // valid. Throws OutputError (nothing written) when they cannot be made.
   OutputWriter(const Model& m, const std::string& dir, bool quiet);
+  // Creates history.csv with its header. Throws OutputError.
+  void open_history(const Model& m);
 
   // At t^n: a history row and/or a frame when one is due (always at t = 0 and
-  // at the end), and the progress line.
+  // at the end), and the progress line. Every write is checked: a row, a
+  // frame or a .pvd that cannot be written throws OutputError.
   void write(const StepView& sim, bool final);
   void summary(const Model& m, const RunResult& r);
   void finish_progress();
@@ -48,6 +51,7 @@ class OutputWriter {
   std::string dir_;
   bool quiet_;
   std::ofstream history_;
+  std::string history_path_;
   std::vector<PvdCollection> pvd_;  // per body (empty collections for surfaces)
   double end_time_, interval_;
   long rows_ = 0;

@@ -277,10 +277,23 @@ bool Simulation::step() {
 
 RunResult Simulation::run() {
   const auto start = Clock::now();
-  if (options_.write) {
-    writer_ = std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
-  }
-  while (step()) {
+  // An output that cannot be written stops the run (exit status 4): the
+  // summary says so where it can still be written; when the folder itself
+  // cannot be made nothing is written.
+  auto output_failed = [&](const OutputError& e) {
+    result_.status = "output_failed";
+    result_.diagnostic = e.what();
+    result_.exit_code = 4;
+  };
+  try {
+    if (options_.write) {
+      writer_ = std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
+      writer_->open_history(model_);
+    }
+    while (step()) {
+    }
+  } catch (const OutputError& e) {
+    output_failed(e);
   }
   result_.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result_.energies = energies_;
@@ -288,7 +301,12 @@ RunResult Simulation::run() {
   if (!std::isfinite(result_.dt_min)) result_.dt_min = 0;
   if (writer_) {
     writer_->finish_progress();
-    writer_->summary(model_, result_);
+    try {
+      writer_->summary(model_, result_);
+      result_.summary_written = true;
+    } catch (const OutputError& e) {
+      if (result_.exit_code != 4) output_failed(e);
+    }
   }
   return result_;
 }

@@ -17,11 +17,13 @@ constexpr double kMaxHistoryRows = 1e8;
 void SceneReader::read_output(const Map& root) {
   OutputDef& out = s_.output;
   out.where = root.where_of("output");
+  out.dir_where = root.value().where_of_child("output.dir");
   // SCENE.md is silent: 200 history rows over the run.
   out.history_interval = s_.end_time / 200;
   const auto v = root.find("output");
   if (!v) return;
   const Map m(*v, {"dir", "frames", "fields", "history_interval", "probes"});
+  out.dir_where = m.where_of("dir");
   if (auto x = m.find("dir")) {
     out.dir = x->text();
     if (out.dir.empty()) x->fail("must not be empty");

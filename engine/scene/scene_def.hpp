@@ -196,6 +196,7 @@ struct OutputDef {
   double history_interval = 0;  // 0 = end_time / 200 (load_scene() stores end_time / 200)
   std::vector<ProbeDef> probes;
   SourceRef where = {};
+  SourceRef dir_where = {};  // where `dir` was written (or would be: the default)
 };
 
 struct SceneDef {

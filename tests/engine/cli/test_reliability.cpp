@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <regex>
 #include <string>
 #include <vector>
@@ -132,6 +133,92 @@ TEST(CliHang, MaxStepsAllowsALongerRun) {
   BadRun half;
   run_bad(half, replaced(fixed, "max_steps: 999", "max_steps: 1.5"));
   EXPECT_BAD_INPUT(half, "time_step.max_steps: expected a whole number of steps >= 1, got 1.5");
+}
+
+// ------------------------------------- defects 4 and 5: outputs that fail
+
+// Runs kBase into DIR/out after `prepare(DIR/out)`; returns the outcome.
+Outcome run_into(const TempDir& dir, const std::function<void(const fs::path&)>& prepare) {
+  const std::string file = write_base(dir);
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out / "frames");
+  prepare(out);
+  return cli({"run", file, "--out", out.string(), "--quiet", "--threads", "1"});
+}
+
+// The exit-4 contract: the message names the file and the reason, and the
+// setting that chose the folder; summary.json, when it can still be
+// written, says output_failed with the same diagnostic.
+void expect_output_failure(const Outcome& r, const fs::path& out, const std::string& what,
+                           bool summary) {
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("impact: cannot write the outputs: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << "expected '" << what << "' in:\n" << r.err;
+  EXPECT_NE(r.err.find("(output folder " + out.string() + ", given by --out"), std::string::npos)
+      << r.err;
+  if (!summary) return;
+  EXPECT_NE(r.err.find("summary.json says status output_failed"), std::string::npos) << r.err;
+  const std::string s = slurp(out / "summary.json");
+  EXPECT_NE(s.find("\"status\": \"output_failed\""), std::string::npos) << s;
+  EXPECT_NE(s.find(what), std::string::npos) << s;
+}
+
+// history.csv on a full disk: before the fix the run said completed, exit 0.
+TEST(CliOutputFails, HistoryOnAFullDisk) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const Outcome r =
+      run_into(dir, [](const fs::path& o) { fs::create_symlink("/dev/full", o / "history.csv"); });
+  expect_output_failure(r, out,
+                        out.string() + "/history.csv: cannot write the header: No space left on device",
+                        true);
+}
+
+// A frame (its temporary name is where it is written) and a .pvd on a full
+// disk; no .tmp is left. Before the fix: exit 4 but a bare message that did
+// not say which setting chose the folder, and no summary.json.
+TEST(CliOutputFails, FrameAndCollectionOnAFullDisk) {
+  for (const std::string tmp : {"frames/bar_000000.vtu.tmp", "bar.pvd.tmp"}) {
+    TempDir dir;
+    const fs::path out = dir.path() / "out";
+    const Outcome r =
+        run_into(dir, [&](const fs::path& o) { fs::create_symlink("/dev/full", o / tmp); });
+    expect_output_failure(r, out, "cannot write " + (out / tmp).string(), true);
+    EXPECT_FALSE(fs::exists(fs::symlink_status(out / tmp))) << tmp << " left behind";
+  }
+}
+
+// summary.json itself on a full disk: exit 4 (before the fix an uncaught
+// error, exit 4 with a bare message), nothing claims the run completed.
+TEST(CliOutputFails, SummaryOnAFullDisk) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const Outcome r = run_into(
+      dir, [](const fs::path& o) { fs::create_symlink("/dev/full", o / "summary.json.tmp"); });
+  expect_output_failure(r, out, "cannot write " + (out / "summary.json.tmp").string(), false);
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+// An output.dir that cannot be made (a file is in the way): exit 4 naming
+// the folder and the output.dir line, and nothing written. Before the fix the
+// message was the library's "filesystem error: cannot create directories".
+TEST(CliOutputFails, FolderCannotBeMade) {
+  TempDir dir;
+  std::ofstream(dir.path() / "blocker") << "a file, not a folder\n";
+  const std::string scene =
+      replaced(kBase, "  dir: SCENE_OUT\n", "  dir: " + (dir.path() / "blocker" / "out").string() + "\n");
+  const std::string file = (dir.path() / "scene.yaml").string();
+  std::ofstream(file) << scene;
+  const Outcome r = cli({"run", file, "--quiet", "--threads", "1"});
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("cannot create the folder " + (dir.path() / "blocker" / "out" / "frames").string() +
+                       ": Not a directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("given by output.dir at " + file + ":" + std::to_string(line_with(scene, "  dir: "))),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(dir.path() / "blocker"), "a file, not a folder\n");
 }
 
 }  // namespace
