@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <memory>
 #include <sstream>
 
@@ -35,8 +36,9 @@ const char* kUsage =
     "  impact --help | impact run --help\n";
 
 const char* kExitStatus =
-    "exit status: 0 completed, 2 bad input or usage (nothing written), 3 unstable run,\n"
-    "4 an output cannot be written";
+    "exit status: 0 completed, 1 internal error, 2 bad input, usage or a model larger\n"
+    "than memory (nothing written), 3 unstable run, 4 an output cannot be written\n"
+    "(the message names the file and --out or output.dir; also a failed --plot)";
 
 // A command line that cli_main refuses with exit status 2 and the usage.
 struct UsageError : std::invalid_argument {
@@ -356,20 +358,8 @@ std::string output_folder_origin(const Args& a, const Simulation& sim) {
   return s;
 }
 
-}  // namespace
-
-int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
-  Args a;
-  try {
-    a = parse(argv);
-  } catch (const UsageError& e) {
-    err << "impact: " << e.what() << "\n" << kUsage;
-    return 2;
-  }
-  if (!a.help.empty()) {
-    out << a.help;
-    return 0;
-  }
+// The command of a parsed command line (cli_main catches what escapes it).
+int run_command(const Args& a, std::ostream& out, std::ostream& err) {
   if (a.command == "study") {
     err << "impact: study is not implemented yet\n";
     return 2;
@@ -387,18 +377,21 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
   } catch (const SceneError& e) {
     err << "impact: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    err << "impact: " << a.scene
+        << ": out of memory while building the model (it needs more memory than this machine "
+           "has); nothing written\n";
+    return 2;
+  } catch (const std::exception& e) {
+    // Not a SceneError, so not foreseen; still a scene that cannot be run.
+    err << "impact: " << a.scene << ": cannot build the model: " << e.what() << "\n";
+    return 2;
   }
   if (a.command == "check") {
     describe(*sim, out);
     return 0;
   }
-  RunResult r;
-  try {
-    r = sim->run();
-  } catch (const std::exception& e) {
-    err << "impact: " << e.what() << "\n";
-    return 4;
-  }
+  const RunResult r = sim->run();
   if (r.exit_code == 4) {
     err << "impact: cannot write the outputs: " << r.diagnostic << "\n  ("
         << output_folder_origin(a, *sim)
@@ -426,6 +419,36 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
           << "%\n";
   }
   return 0;
+}
+
+}  // namespace
+
+int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+  Args a;
+  try {
+    a = parse(argv);
+  } catch (const UsageError& e) {
+    err << "impact: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  if (!a.help.empty()) {
+    out << a.help;
+    return 0;
+  }
+  // Nothing ends in std::terminate: what escapes the command is reported
+  // with an exit status of the contract (README "Outputs").
+  try {
+    return run_command(a, out, err);
+  } catch (const std::bad_alloc&) {
+    err << "impact: out of memory (the model needs more memory than this machine has)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "impact: internal error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    err << "impact: internal error (an exception of unknown type)\n";
+    return 1;
+  }
 }
 
 }  // namespace impact

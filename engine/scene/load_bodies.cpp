@@ -62,6 +62,14 @@ void SceneReader::read_deformable(BodyDef& b, const Value& v) {
     if (!solid_element && !planar())
       e.fail(b.element + " is a 2D element (this scene is 3d; use hex8, hex8_full or tet4)");
   }
+  // An eos needs the element's energy increment, which only the hex8 and
+  // quad4 kernels give (the others aborted the run: "with an eos, work has
+  // 0 entries").
+  if (element_key && b.element != "hex8" && b.element != "quad4")
+    for (const MaterialDef& mat : s_.materials)
+      if (mat.name == b.material && mat.eos)
+        element_key->fail("element " + b.element + " cannot run material '" + mat.name +
+                          "', which has an eos (implemented on hex8 and quad4 only)");
   const Value mesh = m.get("mesh");
   read_mesh(b, mesh);
   // What each generator makes (SCENE.md): box and sphere hex8 | tet4,

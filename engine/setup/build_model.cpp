@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <numbers>
 
 #include "elements/reference_geometry.hpp"
@@ -102,7 +103,17 @@ Model build_model(const SceneDef& def) {
       meshes[bi].nodes = {bd.shape.center + bd.translate};
     } else if (bd.type == "deformable" || bd.type == "rigid") {
       if (!bd.mesh.file.empty()) {
-        const MeshFile file = read_mesh_file(bd.mesh.file, bd.mesh.where);
+        // A file that declares more points or cells than memory holds (a
+        // .vtu's NumberOfPoints of 1e12): its allocation fails in the reader.
+        const MeshFile file = [&] {
+          try {
+            return read_mesh_file(bd.mesh.file, bd.mesh.where);
+          } catch (const std::bad_alloc&) {
+            throw SceneError(bd.mesh.where, bd.mesh.file +
+                                                ": not enough memory to read it (it declares more "
+                                                "points or cells than this machine can hold)");
+          }
+        }();
         meshes[bi] = select_mesh(file, element_type(bd), bd.mesh.blocks, bd.mesh.where);
       } else {
         meshes[bi] = generate_mesh(bd.mesh, element_type(bd));

@@ -221,5 +221,88 @@ TEST(CliOutputFails, FolderCannotBeMade) {
   EXPECT_EQ(slurp(dir.path() / "blocker"), "a file, not a folder\n");
 }
 
+// --------------------------------------- defect 11: nothing ends in terminate
+
+// kBase's aluminium as j2_plasticity with a Mie-Gruneisen eos.
+std::string with_eos(const std::string& element) {
+  std::string s = replaced(kBase, "    model: elastic\n", "    model: j2_plasticity\n    yield: 300.0e6\n");
+  s = replaced(s, "    poisson: 0.3\n",
+               "    poisson: 0.3\n    eos: {model: mie_gruneisen, c0: 5350, s: 1.34, gamma0: 2.0}\n");
+  return replaced(s, "    element: hex8\n", "    element: " + element + "\n");
+}
+
+// An eos on an element whose kernel does not give it the energy increment
+// is refused at the element key. Before the fix the run aborted (exit 134,
+// "terminate called after throwing std::invalid_argument: J2Plasticity::
+// update: with an eos, work has 0 entries"); in process, the whole test.
+TEST(CliNoTerminate, EosOnTet4OrHex8FullRefusedAtLoad) {
+  for (const std::string element : {"tet4", "hex8_full"}) {
+    BadRun b;
+    const std::string scene = with_eos(element);
+    run_bad(b, scene);
+    EXPECT_BAD_INPUT(b, located(b, line_with(scene, "element: " + element), "bodies.0.element"));
+    EXPECT_NE(b.r.err.find("element " + element +
+                           " cannot run material 'al', which has an eos (implemented on hex8 "
+                           "and quad4 only)"),
+              std::string::npos)
+        << b.r.err;
+  }
+  BadRun hex8;  // the control: the same scene on hex8 runs
+  run_bad(hex8, with_eos("hex8"));
+  EXPECT_EQ(hex8.r.code, 0) << hex8.r.err;
+}
+
+// The reproduction of the issue, through --set on the shock demo.
+TEST(CliNoTerminate, EosOnTet4ByOverride) {
+  TempDir dir;
+  const Outcome r = cli({"run", std::string(IMPACT_SOURCE_DIR) + "/demos/shock/plate_impact.yaml",
+                         "--set", "bodies.0.element=tet4", "--set", "bodies.0.hourglass.model=none",
+                         "--set", "bodies.0.mesh.cells.2=50", "--set", "end_time=1e-6", "--out",
+                         (dir.path() / "out").string(), "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--set bodies.0.element: element tet4 cannot run material 'copper'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(dir.entries().empty()) << "nothing written";
+}
+
+// A .vtu that declares 1e12 points: the reader's allocation fails. Before
+// the fix std::bad_alloc ended in terminate (exit 134); now exit 2 at the
+// mesh key. AddressSanitizer's allocator aborts on such a request instead
+// of throwing, so the test runs only without it.
+TEST(CliNoTerminate, MeshTooLargeForMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer aborts on a 24 TB allocation instead of throwing";
+#endif
+  BadRun b;
+  std::ofstream(b.dir.path() / "big.vtu") << R"(<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">
+  <UnstructuredGrid>
+    <Piece NumberOfPoints="1000000000000" NumberOfCells="1">
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">0 0 0</DataArray>
+      </Points>
+      <Cells>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 0 0 0 0 0 0 0</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">8</DataArray>
+        <DataArray type="UInt8" Name="types" format="ascii">12</DataArray>
+      </Cells>
+    </Piece>
+  </UnstructuredGrid>
+</VTKFile>
+)";
+  const std::string scene = replaced(
+      kBase, "generate: box\n      size: [0.01, 0.01, 0.04]\n      cells: [1, 1, 4]\n      origin: [0, 0, 1.0e-7]",
+      "file: big.vtu");
+  run_bad(b, replaced(scene, "  - nodes:\n      body: bar\n      box: [[-1, -1, 0.039], [1, 1, 1]]\n    fix: [x, y]\n", ""));
+  EXPECT_EQ(b.r.code, 2) << b.r.err;
+  EXPECT_NE(b.r.err.find(located(b, line_with(scene, "    mesh:"), "bodies.0.mesh") +
+                         " " + (b.dir.path() / "big.vtu").string() +
+                         ": not enough memory to read it"),
+            std::string::npos)
+      << b.r.err;
+  EXPECT_FALSE(fs::exists(b.dir.path() / "out"));
+}
+
 }  // namespace
 }  // namespace impact
