@@ -5,8 +5,12 @@
 namespace impact::scene_reader {
 namespace {
 
-const Names kFields{"displacement",   "velocity",    "acceleration", "stress",   "contact_force",
-                    "plastic_strain", "temperature", "von_mises",    "pressure", "body"};
+// The frame fields written (output/write_outputs.cpp); "body" names the
+// body in every frame's field data, listed or not. acceleration is not
+// written by this version: refused, never ignored.
+const Names kFields{"displacement", "velocity",  "stress",   "contact_force", "plastic_strain",
+                    "temperature",  "von_mises", "pressure", "body"};
+const Names kFieldsLater{"acceleration"};
 const Names kBodyQuantities{"bbox", "velocity", "position", "energy", "angular_velocity"};
 const Names kPairQuantities{"normal_force", "tangential_force"};
 // The most history rows a run may write (end_time / history_interval).
@@ -32,7 +36,7 @@ void SceneReader::read_output(const Map& root) {
   if (auto x = m.find("fields")) {
     out.fields.clear();
     for (const Value& f : x->items()) {
-      const std::string name = f.choice("field", kFields);
+      const std::string name = f.choice("field", kFields, kFieldsLater);
       if (std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end())
         f.fail("listed twice");
       out.fields.push_back(name);

@@ -222,7 +222,16 @@ std::string Value::text() const {
   return node_.Scalar();
 }
 
+// A quoted scalar ("5e-6", 'true') is text in YAML (tag "!"): a number or
+// a boolean written so is refused, not read as one (README "Additions").
+void Value::refuse_quoted(const char* what) const {
+  if (is_scalar() && node_.Tag() == "!")
+    fail(std::string("expected ") + what + ", got the quoted text " + shown() +
+         " (write it without quotes)");
+}
+
 double Value::number() const {
+  refuse_quoted("a number");
   double v = 0;
   if (!is_scalar() || !parse_double(node_.Scalar(), v)) fail("expected a number, got " + shown());
   if (!std::isfinite(v)) fail("expected a finite number, got " + shown());
@@ -242,6 +251,7 @@ double Value::non_negative() const {
 }
 
 int Value::integer(int min) const {
+  refuse_quoted("a whole number");
   long long v = 0;
   if (!is_scalar() || !parse_integer(node_.Scalar(), v))
     fail("expected a whole number, got " + shown());
@@ -251,6 +261,7 @@ int Value::integer(int min) const {
 }
 
 bool Value::boolean() const {
+  refuse_quoted("true or false");
   const std::string s = is_scalar() ? lower(node_.Scalar()) : std::string();
   if (s == "true") return true;
   if (s == "false") return false;

@@ -99,6 +99,8 @@ class Value {
   std::vector<double> numbers(std::size_t min, std::size_t max) const;
 
  private:
+  void refuse_quoted(const char* what) const;
+
   const Source* source_;
   YAML::Node node_;
   std::string path_;

@@ -304,5 +304,37 @@ TEST(CliNoTerminate, MeshTooLargeForMemory) {
   EXPECT_FALSE(fs::exists(b.dir.path() / "out"));
 }
 
+// ------------------------------------- defect 8: no accepted-but-ignored key
+
+// acceleration was accepted and never written; now refused as not
+// implemented, at its item.
+TEST(CliIgnoredKeys, AccelerationFieldRefused) {
+  BadRun b;
+  const std::string scene =
+      replaced(kBase, "  frames: 2\n", "  frames: 2\n  fields: [velocity, acceleration]\n");
+  run_bad(b, scene);
+  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "acceleration"), "output.fields.1"));
+  EXPECT_NE(b.r.err.find("field 'acceleration' is not implemented yet (implemented: displacement, "
+                         "velocity, stress, contact_force, plastic_strain, temperature, "
+                         "von_mises, pressure, body)"),
+            std::string::npos)
+      << b.r.err;
+}
+
+// A quoted number is text in YAML: refused as a number (before the fix
+// "5e-6" in quotes was read as 5e-6).
+TEST(CliIgnoredKeys, QuotedNumberRefused) {
+  BadRun b;
+  const std::string scene = replaced(kBase, "end_time: 1.0e-6", "end_time: \"1.0e-6\"");
+  run_bad(b, scene);
+  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "end_time:"), "end_time") +
+                          " expected a number, got the quoted text '1.0e-6' (write it without "
+                          "quotes)");
+  BadRun flag;
+  run_bad(flag, replaced(kBase, "  cfl: 0.9\n", "  cfl: 0.9\n  allow_unstable: 'true'\n"));
+  EXPECT_BAD_INPUT(flag, "time_step.allow_unstable: expected true or false, got the quoted text "
+                         "'true'");
+}
+
 }  // namespace
 }  // namespace impact
