@@ -3,6 +3,7 @@
 #include <spawn.h>
 #include <unistd.h>
 #include <sys/wait.h>
+#include <csignal>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
@@ -18,6 +19,7 @@
 #include <memory>
 #include <sstream>
 
+#include "output/frame_writer.hpp"
 #include "plot_script.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -38,7 +40,9 @@ const char* kUsage =
 const char* kExitStatus =
     "exit status: 0 completed, 1 internal error, 2 bad input, usage or a model larger\n"
     "than memory (nothing written), 3 unstable run, 4 an output cannot be written\n"
-    "(the message names the file and --out or output.dir; also a failed --plot)";
+    "(the message names the file and --out or output.dir; also a failed --plot),\n"
+    "130 / 143 interrupted by SIGINT / SIGTERM (the step's frame, history row and\n"
+    "summary.json with status interrupted written; a second signal exits at once)";
 
 // A command line that cli_main refuses with exit status 2 and the usage.
 struct UsageError : std::invalid_argument {
@@ -346,6 +350,45 @@ bool plot_history(const std::string& dir, std::ostream& err) {
   return false;
 }
 
+// SIGINT and SIGTERM during a run: the first sets g_signal, and the run ends
+// at its next step's outputs (a history row, a frame and summary.json with
+// status interrupted; exit 128 + the signal, 130 / 143); a second one ends
+// the process at once, removing the temporary file being written, if any,
+// so that no .tmp survives and no final name holds a part of a file.
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int signal) {
+  if (g_signal != 0) {
+    remove_pending_tmp();
+    _exit(128 + signal);
+  }
+  g_signal = signal;
+}
+
+// Installs the handlers for its lifetime (cli_main may be called again in
+// the same process: tests) and restores the previous ones.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
 // "output folder DIR, given by --out" or "... by output.dir at FILE:LINE":
 // the setting to change when the folder cannot be written.
 std::string output_folder_origin(const Args& a, const Simulation& sim) {
@@ -373,6 +416,7 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
     opts.out_dir = a.out;
     opts.quiet = a.quiet;
     opts.threads = threads;
+    opts.interrupt = &g_signal;
     sim = std::make_unique<Simulation>(build_model(def), opts);
   } catch (const SceneError& e) {
     err << "impact: " << e.what() << "\n";
@@ -391,12 +435,19 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
     describe(*sim, out);
     return 0;
   }
-  const RunResult r = sim->run();
+  const RunResult r = [&] {
+    const StopSignals stop_signals;
+    return sim->run();
+  }();
   if (r.exit_code == 4) {
     err << "impact: cannot write the outputs: " << r.diagnostic << "\n  ("
         << output_folder_origin(a, *sim)
         << (r.summary_written ? "; summary.json says status output_failed)\n" : ")\n");
     return 4;
+  }
+  if (r.status == "interrupted") {
+    err << "impact: " << r.diagnostic << "; its frame, history row and summary.json are written\n";
+    return r.exit_code;
   }
   if (a.plot && !plot_history(sim->output_dir(), err)) return r.exit_code == 3 ? 3 : 4;
   if (r.exit_code == 3) {

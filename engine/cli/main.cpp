@@ -1,7 +1,5 @@
 // The impact command line (SCENE.md "Command line"): a thin main over the
-// engine library. Exit status: 0 completed, 2 bad input (nothing written),
-// 3 unstable (diagnostic on stderr and in summary.json), 4 an output cannot
-// be written.
+// engine library. Exit status: cli.hpp (README "Outputs").
 #include <iostream>
 #include <string>
 #include <vector>

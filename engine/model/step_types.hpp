@@ -99,7 +99,7 @@ struct StepProfile {
 
 // What a run reports (summary.json, the CLI's exit status).
 struct RunResult {
-  std::string status = "completed";  // completed | unstable | output_failed
+  std::string status = "completed";  // completed | unstable | interrupted | output_failed
   std::string diagnostic;
   long steps = 0;
   double final_time = 0;

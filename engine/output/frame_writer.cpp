@@ -5,7 +5,10 @@
 // appended raw data + LZ4, the fast setting.
 #include "output/frame_writer.hpp"
 
+#include <unistd.h>
+
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -169,6 +172,27 @@ std::string error_code_text(unsigned long code) {
   }
 }
 
+// The temporary file being written (one at a time: outputs are written by
+// the thread that runs the step), for remove_pending_tmp(). The path is
+// copied into a fixed buffer before the flag is raised, so that a signal
+// handler reads a whole path; a path longer than the buffer is not
+// registered (its .tmp could then survive a second signal).
+char g_pending_tmp[4096];
+std::atomic<bool> g_pending{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "read from a signal handler");
+
+class PendingTmp {
+ public:
+  explicit PendingTmp(const std::string& tmp) {
+    if (tmp.size() >= sizeof g_pending_tmp) return;
+    std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
+    g_pending.store(true);
+  }
+  ~PendingTmp() { g_pending.store(false); }
+  PendingTmp(const PendingTmp&) = delete;
+  PendingTmp& operator=(const PendingTmp&) = delete;
+};
+
 void remove_quietly(const std::string& p) {
   std::error_code ec;
   fs::remove(p, ec);
@@ -249,6 +273,7 @@ void write_vtu(const std::string& path, const FrameData& frame) {
   }
 
   const std::string tmp = path + ".tmp";
+  const PendingTmp pending(tmp);
   std::string vtk_errors;
   vtkNew<vtkCallbackCommand> observer;
   observer->SetCallback(on_vtk_error);
@@ -286,6 +311,10 @@ void write_vtu(const std::string& path, const FrameData& frame) {
   rename_or_throw(tmp, path, "write_vtu");
 }
 
+void remove_pending_tmp() noexcept {
+  if (g_pending.load()) ::unlink(g_pending_tmp);
+}
+
 void PvdCollection::add(double time, const std::string& file) { add(time, file, 0); }
 
 void PvdCollection::add(double time, const std::string& file, int part) {
@@ -318,6 +347,7 @@ void PvdCollection::write() const {
 
 void atomic_write_text(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
+  const PendingTmp pending(tmp);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {

@@ -86,4 +86,9 @@ class PvdCollection {
 // OutputError naming the path on failure, leaving no .tmp behind.
 void atomic_write_text(const std::string& path, const std::string& content);
 
+// Removes the temporary file that write_vtu or atomic_write_text is writing
+// now, if any: for a signal handler that ends the process at once (a second
+// SIGINT), so that no .tmp survives. Async-signal-safe (one unlink).
+void remove_pending_tmp() noexcept;
+
 }  // namespace impact

@@ -251,15 +251,18 @@ bool Simulation::step() {
   result_.dt_min = std::min(result_.dt_min, st.dt_next);
   result_.dt_max = std::max(result_.dt_max, st.dt_next);
   const bool final = st.t >= model_.def.end_time * (1 - 1e-12);
+  // A signal asked the run to stop: this step's outputs are its last.
+  const int signal = options_.interrupt ? static_cast<int>(*options_.interrupt) : 0;
   // Outputs are written here, before the positions advance, so that every
   // output of a step is at the one time level t^n (positions, v^n, energies).
-  if (writer_) writer_->write(StepView{model_, times_, energies_}, final);
+  if (writer_) writer_->write(StepView{model_, times_, energies_}, final || signal != 0);
   if (on_step) on_step(*this);
   lap(6);
-  if (final) {
+  if (final || signal != 0) {
     finished_ = true;
     result_.steps = st.step;
     result_.final_time = st.t;
+    if (!final) interrupted(signal);
     return false;
   }
   advance_positions(model_, st);
@@ -273,6 +276,16 @@ bool Simulation::step() {
   result_.final_time = st.t;
   lap(7);
   return true;
+}
+
+void Simulation::interrupted(int signal) {
+  const std::string name = signal == SIGINT    ? "SIGINT"
+                           : signal == SIGTERM ? "SIGTERM"
+                                               : "signal " + std::to_string(signal);
+  result_.status = "interrupted";
+  result_.diagnostic = "interrupted by " + name + " at t = " + fmt(times_.t) + " s, step " +
+                       std::to_string(times_.step);
+  result_.exit_code = 128 + signal;
 }
 
 RunResult Simulation::run() {

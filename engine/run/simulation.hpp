@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <csignal>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +22,11 @@ struct RunOptions {
   bool quiet = false;
   bool write = true;  // false: compute only (tests, calibration)
   int threads = 0;    // informational; the caller sets TBB's limit
+  // Set by a signal handler to the signal's number (SIGINT, SIGTERM): the
+  // run ends at the next step's outputs, which are then all written (a
+  // history row and a frame), with status "interrupted" and exit code
+  // 128 + the signal. Null: never interrupted.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 class OutputWriter;
@@ -59,6 +65,7 @@ class Simulation {
 
  private:
   double choose_step() const;
+  void interrupted(int signal);  // status interrupted, exit code 128 + signal
   bool check_stability(std::string& why);
 
   Model model_;

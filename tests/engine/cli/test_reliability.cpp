@@ -5,6 +5,14 @@
 // exit status and the message text; each failed before its fix.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
 #include <cmath>
 #include <functional>
 #include <regex>
@@ -17,6 +25,20 @@ namespace impact {
 namespace {
 
 using namespace cli_test;  // the fixture is this file's vocabulary
+
+#ifndef IMPACT_BINARY
+#error "IMPACT_BINARY must be defined (tests/engine/CMakeLists.txt)"
+#endif
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, sep)) out.push_back(part);
+  return out;
+}
+
+std::vector<std::string> split_lines(const std::string& s) { return split(s, '\n'); }
 
 // kBase written to DIR/scene.yaml with output.dir DIR/scene_out; returns the
 // file's path.
@@ -334,6 +356,121 @@ TEST(CliIgnoredKeys, QuotedNumberRefused) {
   run_bad(flag, replaced(kBase, "  cfl: 0.9\n", "  cfl: 0.9\n  allow_unstable: 'true'\n"));
   EXPECT_BAD_INPUT(flag, "time_step.allow_unstable: expected true or false, got the quoted text "
                          "'true'");
+}
+
+// ------------------------------------------------ defect 7: SIGINT, SIGTERM
+
+// kBase for 10 s of simulated time, the bar moving away from the wall (free
+// flight): about 1.2e7 steps of 0.8 us, far more than the test waits for (it
+// is interrupted), fewer than time_step.max_steps. At cfl 0.5: at kBase's 0.9
+// this 1 x 1 x 4 hex8 bar in free flight grows unstable within 40 steps
+// (on main's engine too; the elements are not this issue's).
+std::string long_scene(const TempDir& dir) {
+  std::string s = replaced(kBase, "end_time: 1.0e-6", "end_time: 10.0");
+  s = replaced(s, "cfl: 0.9", "cfl: 0.5");
+  s = replaced(s, "initial_velocity: [0, 0, -10.0]", "initial_velocity: [0, 0, 10.0]");
+  return write_base(dir, replaced(s, "  history_interval: 1.0e-7\n", ""));
+}
+
+// Starts the impact binary on `args` (its stderr to DIR/stderr.txt).
+pid_t spawn_impact(const TempDir& dir, const std::vector<std::string>& args) {
+  std::vector<std::string> all{IMPACT_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string err = (dir.path() / "stderr.txt").string();
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, IMPACT_BINARY, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(rc, 0) << "cannot start " << IMPACT_BINARY;
+  return pid;
+}
+
+// Waits (at most 60 s) until history.csv has its header and one row: the
+// run is stepping, its handlers installed.
+bool wait_until_running(const fs::path& out) {
+  for (int i = 0; i < 6000; ++i) {
+    if (split_lines(slurp(out / "history.csv")).size() >= 2) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+int exit_status(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
+}
+
+std::vector<std::string> tmp_files(const fs::path& out) {
+  std::vector<std::string> found;
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    if (e.path().extension() == ".tmp") found.push_back(e.path().string());
+  return found;
+}
+
+// SIGTERM (143) and SIGINT (130): the run ends at its next step's outputs,
+// a frame (bar_000001, after the first at t = 0) and a history row at that
+// step, and summary.json with status interrupted at the same time and step.
+// Before the fix the process died at once: exit by signal, no summary.json.
+TEST(CliSignals, FirstSignalEndsTheRunWithItsOutputs) {
+  for (const int signal : {SIGTERM, SIGINT}) {
+    TempDir dir;
+    const fs::path out = dir.path() / "out";
+    const pid_t pid = spawn_impact(dir, {"run", long_scene(dir), "--out", out.string(), "--quiet"});
+    ASSERT_TRUE(wait_until_running(out)) << slurp(dir.path() / "stderr.txt");
+    ::kill(pid, signal);
+    EXPECT_EQ(exit_status(pid), 128 + signal);
+    const std::string err = slurp(dir.path() / "stderr.txt");
+    const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
+    EXPECT_NE(err.find("impact: interrupted by " + name + " at t = "), std::string::npos) << err;
+    const std::string summary = slurp(out / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"diagnostic\": \"interrupted by " + name), std::string::npos) << summary;
+    // The last history row is the step summary.json ends at.
+    const std::vector<std::string> rows = split_lines(slurp(out / "history.csv"));
+    const std::string last_step = split(rows.back(), ',')[1];
+    EXPECT_NE(summary.find("\"steps\": " + last_step + ","), std::string::npos)
+        << "last row at step " << last_step << ":\n" << summary;
+    EXPECT_TRUE(fs::is_regular_file(out / "frames" / "bar_000001.vtu"))
+        << "the frame of the interrupted step";
+    EXPECT_NE(slurp(out / "bar.pvd").find("frames/bar_000001.vtu"), std::string::npos);
+    EXPECT_EQ(tmp_files(out), std::vector<std::string>{});
+  }
+}
+
+// A second signal ends the process at once. Both are sent while the process
+// is stopped (SIGSTOP), so both are pending when it continues and their
+// handlers run back to back: the second exits (128 + its signal) before the
+// run reaches its next step, so no summary.json is written; an exit after
+// the first alone would have written one. No .tmp is left.
+TEST(CliSignals, SecondSignalExitsAtOnce) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const pid_t pid = spawn_impact(dir, {"run", long_scene(dir), "--out", out.string(), "--quiet"});
+  ASSERT_TRUE(wait_until_running(out)) << slurp(dir.path() / "stderr.txt");
+  ::kill(pid, SIGSTOP);
+  ::kill(pid, SIGINT);
+  ::kill(pid, SIGTERM);
+  ::kill(pid, SIGCONT);
+  const int status = exit_status(pid);
+  EXPECT_TRUE(status == 130 || status == 143) << status;
+  EXPECT_FALSE(fs::exists(out / "summary.json")) << slurp(out / "summary.json");
+  EXPECT_EQ(tmp_files(out), std::vector<std::string>{});
+}
+
+// --help lists every exit status (README "Outputs"); before the fix it
+// stopped at 4 and did not name 1, 130 or 143.
+TEST(CliHelpStatus, HelpListsEveryExitStatus) {
+  const Outcome r = cli({"run", "--help"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"0 completed", "1 internal error", "2 bad input", "3 unstable run",
+                        "4 an output cannot be written", "130 / 143 interrupted by SIGINT / SIGTERM"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << "'" << s << "' missing from:\n" << r.out;
 }
 
 }  // namespace
