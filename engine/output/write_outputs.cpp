@@ -104,6 +104,8 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
   const fs::path frames = fs::path(dir) / "frames";
   fs::create_directories(frames, ec);
   if (ec) throw OutputError("cannot create the folder " + frames.string() + ": " + ec.message());
+  lock_ = std::make_unique<OutputFolderLock>(dir);
+  remove_stale_outputs(dir);
   history_path_ = (fs::path(dir) / "history.csv").string();
   for (const Body& b : m.bodies) pvd_.emplace_back((fs::path(dir) / (b.name + ".pvd")).string());
   end_time_ = m.def.end_time;

@@ -11,6 +11,7 @@
 #include "model/model.hpp"
 #include "model/step_types.hpp"
 #include "output/frame_writer.hpp"
+#include "output/output_folder.hpp"
 
 namespace impact {
 
@@ -28,8 +29,11 @@ struct StepView {
 
 class OutputWriter {
  public:
-  // Creates DIR and DIR/frames. Called only once the scene is known to be
-  // valid. Throws OutputError (nothing written) when they cannot be made.
+  // Creates DIR and DIR/frames, takes the folder's lock (a second run into
+  // it is refused) and removes what earlier runs wrote there
+  // (output_folder.hpp). Called only once the scene is known to be valid.
+  // Throws OutputError (nothing written) when the folder cannot be made or
+  // is in use.
   OutputWriter(const Model& m, const std::string& dir, bool quiet);
   // Creates history.csv with its header. Throws OutputError.
   void open_history(const Model& m);
@@ -50,6 +54,7 @@ class OutputWriter {
 
   std::string dir_;
   bool quiet_;
+  std::unique_ptr<OutputFolderLock> lock_;
   std::ofstream history_;
   std::string history_path_;
   std::vector<PvdCollection> pvd_;  // per body (empty collections for surfaces)

@@ -473,5 +473,54 @@ TEST(CliHelpStatus, HelpListsEveryExitStatus) {
     EXPECT_NE(r.out.find(s), std::string::npos) << "'" << s << "' missing from:\n" << r.out;
 }
 
+// ------------------------------------ defect 6: a run owns its output folder
+
+// Before the fix a rerun left an earlier run's frames, other bodies' .pvd
+// files, history.png and summary.json.tmp beside its own. Now it removes the
+// regular files of the names impact writes, and nothing else: not a user's
+// file, not a name outside the patterns, not a symbolic link.
+TEST(CliOutputFolder, EarlierOutputsRemovedOthersKept) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out / "frames" / "sub");
+  for (const char* f : {"history.png", "old.pvd", "summary.json.tmp", "notes.txt",
+                        "frames/old_000007.vtu", "frames/old_000007.vtu.tmp", "frames/keep.vtu",
+                        "frames/x_12345.vtu", "frames/sub/bar_000001.vtu"})
+    std::ofstream(out / f) << "old\n";
+  fs::create_symlink(out / "notes.txt", out / "frames" / "link_000001.vtu");
+  const Outcome r =
+      cli({"run", write_base(dir), "--out", out.string(), "--quiet", "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* gone : {"history.png", "old.pvd", "summary.json.tmp", "frames/old_000007.vtu",
+                           "frames/old_000007.vtu.tmp"})
+    EXPECT_FALSE(fs::exists(out / gone)) << gone << " of an earlier run kept";
+  for (const char* kept : {"notes.txt", "frames/keep.vtu", "frames/x_12345.vtu", "frames/sub/bar_000001.vtu"})
+    EXPECT_EQ(slurp(out / kept), "old\n") << kept << " is not impact's: must stay";
+  EXPECT_TRUE(fs::is_symlink(out / "frames" / "link_000001.vtu")) << "links are left alone";
+  // kBase: frames 2, so bar_000000 and bar_000001 of this run.
+  EXPECT_TRUE(fs::is_regular_file(out / "frames" / "bar_000001.vtu"));
+  EXPECT_FALSE(fs::exists(out / ".impact.lock")) << "the lock goes with the run";
+}
+
+// A second run into a folder that a run is writing is refused, exit 4, and
+// leaves the first run's files alone. Before the fix both ran, interleaved.
+TEST(CliOutputFolder, SecondRunIntoTheSameFolderRefused) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const pid_t first = spawn_impact(dir, {"run", long_scene(dir), "--out", out.string(), "--quiet"});
+  ASSERT_TRUE(wait_until_running(out)) << slurp(dir.path() / "stderr.txt");
+  const Outcome r = cli({"run", write_base(dir), "--out", out.string(), "--quiet"});
+  ::kill(first, SIGTERM);
+  EXPECT_EQ(exit_status(first), 143);
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find(out.string() + " is in use by another impact run (pid " +
+                       std::to_string(first) + ", lock " + (out / ".impact.lock").string() +
+                       "): give another --out or output.dir"),
+            std::string::npos)
+      << r.err;
+  // The first run's outputs are its own: its summary says interrupted.
+  EXPECT_NE(slurp(out / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace impact
