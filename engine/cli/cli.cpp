@@ -8,6 +8,7 @@
 #include <tbb/info.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -184,6 +185,10 @@ Args parse(const std::vector<std::string>& argv) {
   const std::vector<std::string> extra = app.remaining(true);
   if (!extra.empty()) {
     const std::string& x = extra.front();
+    // check writes nothing: an --out there is refused by name, not ignored.
+    if (!chosen.empty() && chosen.front()->get_name() == "check" &&
+        (x == "--out" || x.starts_with("--out=")))
+      throw UsageError("check writes nothing: --out is an option of run");
     if (x.size() > 1 && x[0] == '-') throw UsageError("unknown option '" + x + "'");
     if (chosen.empty()) throw UsageError("unknown command '" + x + "'");
     throw UsageError("unexpected argument '" + x + "'");
@@ -415,7 +420,11 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
     RunOptions opts;
     opts.out_dir = a.out;
     opts.quiet = a.quiet;
-    opts.threads = threads;
+    // What TBB really runs: a request above the cores is capped by TBB.
+    opts.threads = std::min(threads, tbb::info::default_concurrency());
+    if (a.threads > opts.threads && !a.quiet)
+      err << "impact: --threads " << a.threads << ": " << opts.threads
+          << " used (the cores available to this process)\n";
     opts.interrupt = &g_signal;
     sim = std::make_unique<Simulation>(build_model(def), opts);
   } catch (const SceneError& e) {

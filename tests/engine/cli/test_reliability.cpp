@@ -4,11 +4,13 @@
 // stale outputs and a second run into the same folder. Every test checks the
 // exit status and the message text; each failed before its fix.
 #include <gtest/gtest.h>
+#include <tbb/info.h>
 
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <thread>
@@ -520,6 +522,40 @@ TEST(CliOutputFolder, SecondRunIntoTheSameFolderRefused) {
       << r.err;
   // The first run's outputs are its own: its summary says interrupted.
   EXPECT_NE(slurp(out / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+}
+
+// ------------------------------------------------------ defect 12, small items
+
+// summary.json records the threads TBB really uses: --threads 1000 on this
+// machine is min(1000, the cores TBB sees). Before the fix it said 1000.
+TEST(CliSmall, SummaryRecordsTheThreadsUsed) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const Outcome r = cli({"run", write_base(dir), "--out", out.string(), "--threads", "1000"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const int used = std::min(1000, tbb::info::default_concurrency());
+  EXPECT_NE(slurp(out / "summary.json").find("\"threads\": " + std::to_string(used) + ","),
+            std::string::npos)
+      << slurp(out / "summary.json");
+  EXPECT_NE(r.err.find("impact: --threads 1000: " + std::to_string(used) + " used"),
+            std::string::npos)
+      << r.err;
+}
+
+// check writes nothing, so --out is refused by name (before the fix: the
+// generic "unknown option '--out'").
+TEST(CliSmall, CheckRefusesOut) {
+  TempDir dir;
+  for (const auto& args :
+       {std::vector<std::string>{"check", write_base(dir), "--out", (dir.path() / "o").string()},
+        std::vector<std::string>{"check", write_base(dir), "--out=" + (dir.path() / "o").string()}}) {
+    const Outcome r = cli(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("impact: check writes nothing: --out is an option of run"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir.path() / "o"));
+  }
 }
 
 }  // namespace
