@@ -96,6 +96,15 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// `s` cut at every `sep`.
+inline std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, sep)) out.push_back(part);
+  return out;
+}
+
 // A fresh temporary directory, removed at the end of the test.
 class TempDir {
  public:

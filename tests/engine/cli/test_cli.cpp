@@ -466,14 +466,6 @@ TEST(CliCheck, DescribesTheEosOfTheShockDemo) {
 
 // ---------------------------------------------------------------- a short run
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string part;
-  std::istringstream in(s);
-  while (std::getline(in, part, sep)) out.push_back(part);
-  return out;
-}
-
 TEST(CliRun, ShortBarRunWritesTheContractOutputs) {
   TempDir dir;
   const fs::path out = dir.path() / "run";

@@ -32,15 +32,17 @@ using namespace cli_test;  // the fixture is this file's vocabulary
 #error "IMPACT_BINARY must be defined (tests/engine/CMakeLists.txt)"
 #endif
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string part;
-  std::istringstream in(s);
-  while (std::getline(in, part, sep)) out.push_back(part);
-  return out;
-}
-
 std::vector<std::string> split_lines(const std::string& s) { return split(s, '\n'); }
+
+// The bad-input contract for `scene` (exit 2, nothing written), refused at
+// the line holding `needle` and at `key`, with `message` in the text.
+void expect_refused(const std::string& scene, const std::string& needle, const std::string& key,
+                    const std::string& message) {
+  BadRun b;
+  run_bad(b, scene);
+  EXPECT_BAD_INPUT(b, located(b, line_with(scene, needle), key));
+  EXPECT_NE(b.r.err.find(message), std::string::npos) << b.r.err;
+}
 
 // kBase written to DIR/scene.yaml with output.dir DIR/scene_out; returns the
 // file's path.
@@ -91,15 +93,9 @@ TEST(CliPlot, FailedPlotIsExitFourWithAMessage) {
 // history_interval 1e-300 over end_time 1e-6: 1e294 rows. Before the fix it
 // was accepted and the run spun for ever in the row loop.
 TEST(CliHang, HistoryIntervalGivingTooManyRows) {
-  BadRun b;
-  const std::string scene =
-      replaced(kBase, "history_interval: 1.0e-7", "history_interval: 1.0e-300");
-  run_bad(b, scene);
-  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "history_interval:"), "output.history_interval"));
-  EXPECT_NE(b.r.err.find("gives 1e+294 history rows over end_time 1e-06 s, more than the limit "
-                         "of 1e+08 rows"),
-            std::string::npos)
-      << b.r.err;
+  expect_refused(replaced(kBase, "history_interval: 1.0e-7", "history_interval: 1.0e-300"),
+                 "history_interval:", "output.history_interval",
+                 "gives 1e+294 history rows over end_time 1e-06 s, more than the limit of 1e+08 rows");
 }
 
 // The first step's count (what impact check prints) above time_step.max_steps
@@ -129,14 +125,10 @@ TEST(CliHang, CflGivingTooManySteps) {
 
 // The same for a fixed step (below the stable step, so allowed as a step).
 TEST(CliHang, FixedStepGivingTooManySteps) {
-  BadRun b;
-  const std::string scene = replaced(kBase, "  cfl: 0.9\n", "  fixed: 1.0e-300\n");
-  run_bad(b, scene);
-  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "fixed: 1.0e-300"), "time_step.fixed"));
   // 1e-6 / 1e-300, exactly as printed (6 significant digits).
-  EXPECT_NE(b.r.err.find("about 1e+294 steps to end_time 1e-06 s (step 1e-300 s at the start)"),
-            std::string::npos)
-      << b.r.err;
+  expect_refused(replaced(kBase, "  cfl: 0.9\n", "  fixed: 1.0e-300\n"), "fixed: 1.0e-300",
+                 "time_step.fixed",
+                 "about 1e+294 steps to end_time 1e-06 s (step 1e-300 s at the start)");
 }
 
 // time_step.max_steps sets the limit: fixed 1e-9 over 1e-6 is 1000 steps,
@@ -260,17 +252,11 @@ std::string with_eos(const std::string& element) {
 // "terminate called after throwing std::invalid_argument: J2Plasticity::
 // update: with an eos, work has 0 entries"); in process, the whole test.
 TEST(CliNoTerminate, EosOnTet4OrHex8FullRefusedAtLoad) {
-  for (const std::string element : {"tet4", "hex8_full"}) {
-    BadRun b;
-    const std::string scene = with_eos(element);
-    run_bad(b, scene);
-    EXPECT_BAD_INPUT(b, located(b, line_with(scene, "element: " + element), "bodies.0.element"));
-    EXPECT_NE(b.r.err.find("element " + element +
-                           " cannot run material 'al', which has an eos (implemented on hex8 "
-                           "and quad4 only)"),
-              std::string::npos)
-        << b.r.err;
-  }
+  for (const std::string element : {"tet4", "hex8_full"})
+    expect_refused(with_eos(element), "element: " + element, "bodies.0.element",
+                   "element " + element +
+                       " cannot run material 'al', which has an eos (implemented on hex8 and "
+                       "quad4 only)");
   BadRun hex8;  // the control: the same scene on hex8 runs
   run_bad(hex8, with_eos("hex8"));
   EXPECT_EQ(hex8.r.code, 0) << hex8.r.err;
@@ -333,27 +319,18 @@ TEST(CliNoTerminate, MeshTooLargeForMemory) {
 // acceleration was accepted and never written; now refused as not
 // implemented, at its item.
 TEST(CliIgnoredKeys, AccelerationFieldRefused) {
-  BadRun b;
-  const std::string scene =
-      replaced(kBase, "  frames: 2\n", "  frames: 2\n  fields: [velocity, acceleration]\n");
-  run_bad(b, scene);
-  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "acceleration"), "output.fields.1"));
-  EXPECT_NE(b.r.err.find("field 'acceleration' is not implemented yet (implemented: displacement, "
-                         "velocity, stress, contact_force, plastic_strain, temperature, "
-                         "von_mises, pressure, body)"),
-            std::string::npos)
-      << b.r.err;
+  expect_refused(
+      replaced(kBase, "  frames: 2\n", "  frames: 2\n  fields: [velocity, acceleration]\n"),
+      "acceleration", "output.fields.1",
+      "field 'acceleration' is not implemented yet (implemented: displacement, velocity, stress, "
+      "contact_force, plastic_strain, temperature, von_mises, pressure, body)");
 }
 
 // A quoted number is text in YAML: refused as a number (before the fix
 // "5e-6" in quotes was read as 5e-6).
 TEST(CliIgnoredKeys, QuotedNumberRefused) {
-  BadRun b;
-  const std::string scene = replaced(kBase, "end_time: 1.0e-6", "end_time: \"1.0e-6\"");
-  run_bad(b, scene);
-  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "end_time:"), "end_time") +
-                          " expected a number, got the quoted text '1.0e-6' (write it without "
-                          "quotes)");
+  expect_refused(replaced(kBase, "end_time: 1.0e-6", "end_time: \"1.0e-6\""), "end_time:",
+                 "end_time", "expected a number, got the quoted text '1.0e-6' (write it without quotes)");
   BadRun flag;
   run_bad(flag, replaced(kBase, "  cfl: 0.9\n", "  cfl: 0.9\n  allow_unstable: 'true'\n"));
   EXPECT_BAD_INPUT(flag, "time_step.allow_unstable: expected true or false, got the quoted text "
