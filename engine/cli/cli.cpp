@@ -1,23 +1,23 @@
 #include "cli/cli.hpp"
 
 #include <spawn.h>
-#include <unistd.h>
 #include <sys/wait.h>
-#include <csignal>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
-#include <cerrno>
 #include <cstring>
 #include <exception>
-#include <new>
 #include <memory>
+#include <new>
 #include <sstream>
 
 #include "output/frame_writer.hpp"
@@ -337,8 +337,8 @@ bool plot_history(const std::string& dir, std::ostream& err) {
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
   if (rc != 0) {
-    err << "impact: --plot: cannot start " << kPython << ": " << std::strerror(rc)
-        << "; " << dir << "/history.png not written\n";
+    err << "impact: --plot: cannot start " << kPython << ": " << std::strerror(rc) << "; " << dir
+        << "/history.png not written\n";
     return false;
   }
   int status = 0;
@@ -391,7 +391,8 @@ class StopSignals {
   StopSignals& operator=(const StopSignals&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // "output folder DIR, given by --out" or "... by output.dir at FILE:LINE":

@@ -5,8 +5,6 @@
 // appended raw data + LZ4, the fast setting.
 #include "output/frame_writer.hpp"
 
-#include <unistd.h>
-
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -21,6 +19,7 @@
 #include <set>
 #include <stdexcept>
 #include <system_error>
+#include <unistd.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -204,7 +203,7 @@ void rename_or_throw(const std::string& tmp, const std::string& path, const char
   if (ec) {
     remove_quietly(tmp);
     throw OutputError(std::string(who) + "(" + path + "): cannot rename " + tmp +
-                             " onto it: " + ec.message());
+                      " onto it: " + ec.message());
   }
 }
 
@@ -352,7 +351,7 @@ void atomic_write_text(const std::string& path, const std::string& content) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
       throw OutputError("atomic_write_text(" + path + "): cannot open " + tmp + ": " +
-                               std::strerror(errno));
+                        std::strerror(errno));
     }
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.close();
@@ -360,7 +359,7 @@ void atomic_write_text(const std::string& path, const std::string& content) {
       const int err = errno;
       remove_quietly(tmp);
       throw OutputError("atomic_write_text(" + path + "): cannot write " + tmp + ": " +
-                               std::strerror(err));
+                        std::strerror(err));
     }
   }
   rename_or_throw(tmp, path, "atomic_write_text");

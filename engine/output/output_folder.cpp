@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 bool is_body_name(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
 }
 
@@ -60,8 +60,8 @@ void remove_matching(const fs::path& folder, bool (*matches)(std::string_view)) 
     if (!e.is_regular_file(ec) || e.is_symlink(ec)) continue;
     if (!matches(e.path().filename().string())) continue;
     if (!fs::remove(e.path(), ec) && ec)
-      throw OutputError("cannot remove " + e.path().string() + ", an output of an earlier run: " +
-                        ec.message());
+      throw OutputError("cannot remove " + e.path().string() +
+                        ", an output of an earlier run: " + ec.message());
   }
 }
 
@@ -87,7 +87,8 @@ OutputFolderLock::OutputFolderLock(const std::string& dir)
                           ", lock " + path_ + "): give another --out or output.dir");
       throw OutputError("cannot lock " + path_ + ": " + std::strerror(err));
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 &&
         held.st_ino == named.st_ino && held.st_dev == named.st_dev) {
       // The pid is only for the message of a refused run: a failure to

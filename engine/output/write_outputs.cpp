@@ -222,8 +222,7 @@ void OutputWriter::history_row(const StepView& sim) {
   row += '\n';
   history_.write(row.data(), static_cast<std::streamsize>(row.size()));
   history_.flush();
-  if (!history_)
-    throw OutputError(history_path_ + ": cannot write a row: " + std::strerror(errno));
+  if (!history_) throw OutputError(history_path_ + ": cannot write a row: " + std::strerror(errno));
 }
 
 void OutputWriter::frame(const StepView& sim) {

@@ -86,7 +86,9 @@ Simulation::Simulation(Model model, RunOptions options)
     const double dt = ts.fixed ? *ts.fixed : ts.cfl * stable_step();
     const double steps = std::ceil(model_.def.end_time / dt);
     if (!(steps <= ts.max_steps)) {
-      const SourceRef& at = ts.fixed ? ts.fixed_where : ts.cfl_where.key.empty() ? ts.where : ts.cfl_where;
+      const SourceRef& at = ts.fixed                   ? ts.fixed_where
+                            : ts.cfl_where.key.empty() ? ts.where
+                                                       : ts.cfl_where;
       throw SceneError(at, "about " + fmt(steps) + " steps to end_time " +
                                fmt(model_.def.end_time) + " s (step " + fmt(dt) +
                                " s at the start), more than time_step.max_steps = " +

@@ -122,7 +122,8 @@ class TempDir {
   const fs::path& path() const { return path_; }
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(path_))
+      names.push_back(e.path().filename().string());
     return names;
   }
 
@@ -154,13 +155,12 @@ struct BadRun {
   Outcome r;
 };
 
-inline void run_bad(BadRun& b, const std::string& scene, const std::vector<std::string>& extra = {}) {
+inline void run_bad(BadRun& b, const std::string& scene,
+                    const std::vector<std::string>& extra = {}) {
   b.file = (b.dir.path() / "bad.yaml").string();
-  {
-    std::ofstream(b.file) << replaced(scene, "SCENE_OUT", (b.dir.path() / "scene_out").string());
-  }
-  std::vector<std::string> args{"run", b.file, "--out", (b.dir.path() / "out").string(), "--quiet",
-                                "--threads", "1"};
+  { std::ofstream(b.file) << replaced(scene, "SCENE_OUT", (b.dir.path() / "scene_out").string()); }
+  std::vector<std::string> args{"run",     b.file,      "--out", (b.dir.path() / "out").string(),
+                                "--quiet", "--threads", "1"};
   args.insert(args.end(), extra.begin(), extra.end());
   b.r = cli(args);
 }
@@ -168,7 +168,8 @@ inline void run_bad(BadRun& b, const std::string& scene, const std::vector<std::
 inline void expect_nothing_written(const BadRun& b) {
   EXPECT_FALSE(fs::exists(b.dir.path() / "out")) << "--out directory created for a bad input";
   EXPECT_FALSE(fs::exists(b.dir.path() / "scene_out")) << "output.dir created for a bad input";
-  EXPECT_EQ(b.dir.entries(), std::vector<std::string>{"bad.yaml"}) << "files written beside the scene";
+  EXPECT_EQ(b.dir.entries(), std::vector<std::string>{"bad.yaml"})
+      << "files written beside the scene";
 }
 
 // The "FILE:LINE: KEY:" prefix of SCENE.md for a value of the scene file.
@@ -176,12 +177,13 @@ inline std::string located(const BadRun& b, int line, const std::string& key) {
   return b.file + ":" + std::to_string(line) + ": " + key + ":";
 }
 
-#define EXPECT_BAD_INPUT(b, needle)                                          \
-  do {                                                                        \
-    EXPECT_EQ((b).r.code, 2) << "err: " << (b).r.err;                         \
-    EXPECT_NE((b).r.err.find(needle), std::string::npos)                      \
-        << "expected '" << (needle) << "' in err:\n" << (b).r.err;            \
-    expect_nothing_written(b);                                                \
+#define EXPECT_BAD_INPUT(b, needle)                      \
+  do {                                                   \
+    EXPECT_EQ((b).r.code, 2) << "err: " << (b).r.err;    \
+    EXPECT_NE((b).r.err.find(needle), std::string::npos) \
+        << "expected '" << (needle) << "' in err:\n"     \
+        << (b).r.err;                                    \
+    expect_nothing_written(b);                           \
   } while (0)
 
 }  // namespace impact::cli_test

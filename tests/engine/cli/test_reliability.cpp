@@ -3,22 +3,20 @@
 // path, absurd step and row counts, unwritable outputs, exceptions, signals,
 // stale outputs and a second run into the same folder. Every test checks the
 // exit status and the message text; each failed before its fix.
-#include <gtest/gtest.h>
-#include <tbb/info.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <tbb/info.h>
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
-#include <thread>
-
 #include <cmath>
+#include <csignal>
 #include <functional>
 #include <regex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/cli_fixture.hpp"
@@ -64,7 +62,8 @@ TEST(CliPlot, OutputDirIsNeverACommand) {
   const fs::path out = dir.path() / "o'; touch PWNED; echo '";
   const fs::path before = fs::current_path();
   fs::current_path(dir.path());
-  const Outcome r = cli({"run", file, "--out", out.string(), "--quiet", "--threads", "1", "--plot"});
+  const Outcome r =
+      cli({"run", file, "--out", out.string(), "--quiet", "--threads", "1", "--plot"});
   fs::current_path(before);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir.path() / "PWNED")) << "the output path ran as a shell command";
@@ -80,7 +79,8 @@ TEST(CliPlot, FailedPlotIsExitFourWithAMessage) {
   const std::string file = write_base(dir);
   const fs::path out = dir.path() / "out";
   fs::create_directories(out / "history.png");
-  const Outcome r = cli({"run", file, "--out", out.string(), "--quiet", "--threads", "1", "--plot"});
+  const Outcome r =
+      cli({"run", file, "--out", out.string(), "--quiet", "--threads", "1", "--plot"});
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("impact: --plot: /usr/bin/python3"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("exited with status 1"), std::string::npos) << r.err;
@@ -93,9 +93,10 @@ TEST(CliPlot, FailedPlotIsExitFourWithAMessage) {
 // history_interval 1e-300 over end_time 1e-6: 1e294 rows. Before the fix it
 // was accepted and the run spun for ever in the row loop.
 TEST(CliHang, HistoryIntervalGivingTooManyRows) {
-  expect_refused(replaced(kBase, "history_interval: 1.0e-7", "history_interval: 1.0e-300"),
-                 "history_interval:", "output.history_interval",
-                 "gives 1e+294 history rows over end_time 1e-06 s, more than the limit of 1e+08 rows");
+  expect_refused(
+      replaced(kBase, "history_interval: 1.0e-7", "history_interval: 1.0e-300"),
+      "history_interval:", "output.history_interval",
+      "gives 1e+294 history rows over end_time 1e-06 s, more than the limit of 1e+08 rows");
 }
 
 // The first step's count (what impact check prints) above time_step.max_steps
@@ -185,9 +186,9 @@ TEST(CliOutputFails, HistoryOnAFullDisk) {
   const fs::path out = dir.path() / "out";
   const Outcome r =
       run_into(dir, [](const fs::path& o) { fs::create_symlink("/dev/full", o / "history.csv"); });
-  expect_output_failure(r, out,
-                        out.string() + "/history.csv: cannot write the header: No space left on device",
-                        true);
+  expect_output_failure(
+      r, out, out.string() + "/history.csv: cannot write the header: No space left on device",
+      true);
 }
 
 // A frame (its temporary name is where it is written) and a .pvd on a full
@@ -221,17 +222,18 @@ TEST(CliOutputFails, SummaryOnAFullDisk) {
 TEST(CliOutputFails, FolderCannotBeMade) {
   TempDir dir;
   std::ofstream(dir.path() / "blocker") << "a file, not a folder\n";
-  const std::string scene =
-      replaced(kBase, "  dir: SCENE_OUT\n", "  dir: " + (dir.path() / "blocker" / "out").string() + "\n");
+  const std::string scene = replaced(kBase, "  dir: SCENE_OUT\n",
+                                     "  dir: " + (dir.path() / "blocker" / "out").string() + "\n");
   const std::string file = (dir.path() / "scene.yaml").string();
   std::ofstream(file) << scene;
   const Outcome r = cli({"run", file, "--quiet", "--threads", "1"});
   EXPECT_EQ(r.code, 4) << r.err;
-  EXPECT_NE(r.err.find("cannot create the folder " + (dir.path() / "blocker" / "out" / "frames").string() +
-                       ": Not a directory"),
+  EXPECT_NE(r.err.find("cannot create the folder " +
+                       (dir.path() / "blocker" / "out" / "frames").string() + ": Not a directory"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("given by output.dir at " + file + ":" + std::to_string(line_with(scene, "  dir: "))),
+  EXPECT_NE(r.err.find("given by output.dir at " + file + ":" +
+                       std::to_string(line_with(scene, "  dir: "))),
             std::string::npos)
       << r.err;
   EXPECT_EQ(slurp(dir.path() / "blocker"), "a file, not a folder\n");
@@ -241,9 +243,11 @@ TEST(CliOutputFails, FolderCannotBeMade) {
 
 // kBase's aluminium as j2_plasticity with a Mie-Gruneisen eos.
 std::string with_eos(const std::string& element) {
-  std::string s = replaced(kBase, "    model: elastic\n", "    model: j2_plasticity\n    yield: 300.0e6\n");
-  s = replaced(s, "    poisson: 0.3\n",
-               "    poisson: 0.3\n    eos: {model: mie_gruneisen, c0: 5350, s: 1.34, gamma0: 2.0}\n");
+  std::string s =
+      replaced(kBase, "    model: elastic\n", "    model: j2_plasticity\n    yield: 300.0e6\n");
+  s = replaced(
+      s, "    poisson: 0.3\n",
+      "    poisson: 0.3\n    eos: {model: mie_gruneisen, c0: 5350, s: 1.34, gamma0: 2.0}\n");
   return replaced(s, "    element: hex8\n", "    element: " + element + "\n");
 }
 
@@ -301,14 +305,19 @@ TEST(CliNoTerminate, MeshTooLargeForMemory) {
   </UnstructuredGrid>
 </VTKFile>
 )";
-  const std::string scene = replaced(
-      kBase, "generate: box\n      size: [0.01, 0.01, 0.04]\n      cells: [1, 1, 4]\n      origin: [0, 0, 1.0e-7]",
-      "file: big.vtu");
-  run_bad(b, replaced(scene, "  - nodes:\n      body: bar\n      box: [[-1, -1, 0.039], [1, 1, 1]]\n    fix: [x, y]\n", ""));
+  const std::string scene = replaced(kBase,
+                                     "generate: box\n      size: [0.01, 0.01, 0.04]\n      cells: "
+                                     "[1, 1, 4]\n      origin: [0, 0, 1.0e-7]",
+                                     "file: big.vtu");
+  run_bad(
+      b,
+      replaced(
+          scene,
+          "  - nodes:\n      body: bar\n      box: [[-1, -1, 0.039], [1, 1, 1]]\n    fix: [x, y]\n",
+          ""));
   EXPECT_EQ(b.r.code, 2) << b.r.err;
-  EXPECT_NE(b.r.err.find(located(b, line_with(scene, "    mesh:"), "bodies.0.mesh") +
-                         " " + (b.dir.path() / "big.vtu").string() +
-                         ": not enough memory to read it"),
+  EXPECT_NE(b.r.err.find(located(b, line_with(scene, "    mesh:"), "bodies.0.mesh") + " " +
+                         (b.dir.path() / "big.vtu").string() + ": not enough memory to read it"),
             std::string::npos)
       << b.r.err;
   EXPECT_FALSE(fs::exists(b.dir.path() / "out"));
@@ -329,12 +338,14 @@ TEST(CliIgnoredKeys, AccelerationFieldRefused) {
 // A quoted number is text in YAML: refused as a number (before the fix
 // "5e-6" in quotes was read as 5e-6).
 TEST(CliIgnoredKeys, QuotedNumberRefused) {
-  expect_refused(replaced(kBase, "end_time: 1.0e-6", "end_time: \"1.0e-6\""), "end_time:",
-                 "end_time", "expected a number, got the quoted text '1.0e-6' (write it without quotes)");
+  expect_refused(replaced(kBase, "end_time: 1.0e-6", "end_time: \"1.0e-6\""),
+                 "end_time:", "end_time",
+                 "expected a number, got the quoted text '1.0e-6' (write it without quotes)");
   BadRun flag;
   run_bad(flag, replaced(kBase, "  cfl: 0.9\n", "  cfl: 0.9\n  allow_unstable: 'true'\n"));
-  EXPECT_BAD_INPUT(flag, "time_step.allow_unstable: expected true or false, got the quoted text "
-                         "'true'");
+  EXPECT_BAD_INPUT(flag,
+                   "time_step.allow_unstable: expected true or false, got the quoted text "
+                   "'true'");
 }
 
 // ------------------------------------------------ defect 7: SIGINT, SIGTERM
@@ -409,12 +420,14 @@ TEST(CliSignals, FirstSignalEndsTheRunWithItsOutputs) {
     EXPECT_NE(err.find("impact: interrupted by " + name + " at t = "), std::string::npos) << err;
     const std::string summary = slurp(out / "summary.json");
     EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
-    EXPECT_NE(summary.find("\"diagnostic\": \"interrupted by " + name), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"diagnostic\": \"interrupted by " + name), std::string::npos)
+        << summary;
     // The last history row is the step summary.json ends at.
     const std::vector<std::string> rows = split_lines(slurp(out / "history.csv"));
     const std::string last_step = split(rows.back(), ',')[1];
     EXPECT_NE(summary.find("\"steps\": " + last_step + ","), std::string::npos)
-        << "last row at step " << last_step << ":\n" << summary;
+        << "last row at step " << last_step << ":\n"
+        << summary;
     EXPECT_TRUE(fs::is_regular_file(out / "frames" / "bar_000001.vtu"))
         << "the frame of the interrupted step";
     EXPECT_NE(slurp(out / "bar.pvd").find("frames/bar_000001.vtu"), std::string::npos);
@@ -447,8 +460,9 @@ TEST(CliSignals, SecondSignalExitsAtOnce) {
 TEST(CliHelpStatus, HelpListsEveryExitStatus) {
   const Outcome r = cli({"run", "--help"});
   EXPECT_EQ(r.code, 0) << r.err;
-  for (const char* s : {"0 completed", "1 internal error", "2 bad input", "3 unstable run",
-                        "4 an output cannot be written", "130 / 143 interrupted by SIGINT / SIGTERM"})
+  for (const char* s :
+       {"0 completed", "1 internal error", "2 bad input", "3 unstable run",
+        "4 an output cannot be written", "130 / 143 interrupted by SIGINT / SIGTERM"})
     EXPECT_NE(r.out.find(s), std::string::npos) << "'" << s << "' missing from:\n" << r.out;
 }
 
@@ -473,7 +487,8 @@ TEST(CliOutputFolder, EarlierOutputsRemovedOthersKept) {
   for (const char* gone : {"history.png", "old.pvd", "summary.json.tmp", "frames/old_000007.vtu",
                            "frames/old_000007.vtu.tmp"})
     EXPECT_FALSE(fs::exists(out / gone)) << gone << " of an earlier run kept";
-  for (const char* kept : {"notes.txt", "frames/keep.vtu", "frames/x_12345.vtu", "frames/sub/bar_000001.vtu"})
+  for (const char* kept :
+       {"notes.txt", "frames/keep.vtu", "frames/x_12345.vtu", "frames/sub/bar_000001.vtu"})
     EXPECT_EQ(slurp(out / kept), "old\n") << kept << " is not impact's: must stay";
   EXPECT_TRUE(fs::is_symlink(out / "frames" / "link_000001.vtu")) << "links are left alone";
   // kBase: frames 2, so bar_000000 and bar_000001 of this run.
@@ -525,7 +540,8 @@ TEST(CliSmall, CheckRefusesOut) {
   TempDir dir;
   for (const auto& args :
        {std::vector<std::string>{"check", write_base(dir), "--out", (dir.path() / "o").string()},
-        std::vector<std::string>{"check", write_base(dir), "--out=" + (dir.path() / "o").string()}}) {
+        std::vector<std::string>{"check", write_base(dir),
+                                 "--out=" + (dir.path() / "o").string()}}) {
     const Outcome r = cli(args);
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("impact: check writes nothing: --out is an option of run"),
