@@ -1,18 +1,26 @@
 #include "cli/cli.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <new>
 #include <sstream>
 
+#include "output/frame_writer.hpp"
 #include "plot_script.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -31,8 +39,11 @@ const char* kUsage =
     "  impact --help | impact run --help\n";
 
 const char* kExitStatus =
-    "exit status: 0 completed, 2 bad input or usage (nothing written), 3 unstable run,\n"
-    "4 an output cannot be written";
+    "exit status: 0 completed, 1 internal error, 2 bad input, usage or a model larger\n"
+    "than memory (nothing written), 3 unstable run, 4 an output cannot be written\n"
+    "(the message names the file and --out or output.dir; also a failed --plot),\n"
+    "130 / 143 interrupted by SIGINT / SIGTERM (the step's frame, history row and\n"
+    "summary.json with status interrupted written; a second signal exits at once)";
 
 // A command line that cli_main refuses with exit status 2 and the usage.
 struct UsageError : std::invalid_argument {
@@ -174,6 +185,10 @@ Args parse(const std::vector<std::string>& argv) {
   const std::vector<std::string> extra = app.remaining(true);
   if (!extra.empty()) {
     const std::string& x = extra.front();
+    // check writes nothing: an --out there is refused by name, not ignored.
+    if (!chosen.empty() && chosen.front()->get_name() == "check" &&
+        (x == "--out" || x.starts_with("--out=")))
+      throw UsageError("check writes nothing: --out is an option of run");
     if (x.size() > 1 && x[0] == '-') throw UsageError("unknown option '" + x + "'");
     if (chosen.empty()) throw UsageError("unknown command '" + x + "'");
     throw UsageError("unexpected argument '" + x + "'");
@@ -307,38 +322,93 @@ void describe(const Simulation& sim, std::ostream& out) {
       << fmt(bytes / 1048576.0, 3) << " MiB\n";
 }
 
-// Feeds the embedded plot script to Debian's python3 (the python3 on PATH may
-// be another interpreter that cannot see python3-matplotlib).
+// Runs the embedded plot script with Debian's python3 (the python3 on PATH
+// may be another interpreter that cannot see python3-matplotlib), without a
+// shell: posix_spawn with the argument vector {python3, -c, SCRIPT, DIR}, so
+// that nothing in DIR (a scene's output.dir) is ever read as a command. The
+// script sees sys.argv == ["-c", DIR]. A plot that cannot be drawn is an
+// output that cannot be written: the message says why, cli_main returns 4.
 bool plot_history(const std::string& dir, std::ostream& err) {
-  const std::string cmd = "/usr/bin/python3 - '" + dir + "'";
-  FILE* p = popen(cmd.c_str(), "w");
-  if (!p) {
-    err << "impact: --plot: cannot start /usr/bin/python3\n";
+  static const char* kPython = "/usr/bin/python3";
+  std::vector<std::string> args{kPython, "-c", kPlotScript, dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
+  if (rc != 0) {
+    err << "impact: --plot: cannot start " << kPython << ": " << std::strerror(rc) << "; " << dir
+        << "/history.png not written\n";
     return false;
   }
-  std::fputs(kPlotScript, p);
-  const int status = pclose(p);
-  if (status != 0) {
-    err << "impact: --plot: the plot script failed (is python3-matplotlib installed?)\n";
-    return false;
-  }
-  return true;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      err << "impact: --plot: lost the plot process: " << std::strerror(errno) << "\n";
+      return false;
+    }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  err << "impact: --plot: " << kPython << " (the plot script, demos/plot_history.py) "
+      << (WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                            : "was killed by signal " + std::to_string(WTERMSIG(status)))
+      << "; " << dir << "/history.png not written (is python3-matplotlib installed?)\n";
+  return false;
 }
 
-}  // namespace
+// SIGINT and SIGTERM during a run: the first sets g_signal, and the run ends
+// at its next step's outputs (a history row, a frame and summary.json with
+// status interrupted; exit 128 + the signal, 130 / 143); a second one ends
+// the process at once, removing the temporary file being written, if any,
+// so that no .tmp survives and no final name holds a part of a file.
+volatile std::sig_atomic_t g_signal = 0;
 
-int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
-  Args a;
-  try {
-    a = parse(argv);
-  } catch (const UsageError& e) {
-    err << "impact: " << e.what() << "\n" << kUsage;
-    return 2;
+extern "C" void on_stop_signal(int signal) {
+  if (g_signal != 0) {
+    remove_pending_tmp();
+    _exit(128 + signal);
   }
-  if (!a.help.empty()) {
-    out << a.help;
-    return 0;
+  g_signal = signal;
+}
+
+// Installs the handlers for its lifetime (cli_main may be called again in
+// the same process: tests) and restores the previous ones.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
   }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+// "output folder DIR, given by --out" or "... by output.dir at FILE:LINE":
+// the setting to change when the folder cannot be written.
+std::string output_folder_origin(const Args& a, const Simulation& sim) {
+  std::string s = "output folder " + sim.output_dir() + ", given by ";
+  if (!a.out.empty()) return s + "--out";
+  const SourceRef& w = sim.model().def.output.dir_where;
+  if (!w.set_key.empty()) return s + "--set " + w.set_key;
+  s += "output.dir at " + w.file;
+  if (w.line > 0) s += ":" + std::to_string(w.line);
+  return s;
+}
+
+// The command of a parsed command line (cli_main catches what escapes it).
+int run_command(const Args& a, std::ostream& out, std::ostream& err) {
   if (a.command == "study") {
     err << "impact: study is not implemented yet\n";
     return 2;
@@ -351,22 +421,43 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     RunOptions opts;
     opts.out_dir = a.out;
     opts.quiet = a.quiet;
-    opts.threads = threads;
+    // What TBB really runs: a request above the cores is capped by TBB.
+    opts.threads = std::min(threads, tbb::info::default_concurrency());
+    if (a.threads > opts.threads && !a.quiet)
+      err << "impact: --threads " << a.threads << ": " << opts.threads
+          << " used (the cores available to this process)\n";
+    opts.interrupt = &g_signal;
     sim = std::make_unique<Simulation>(build_model(def), opts);
   } catch (const SceneError& e) {
     err << "impact: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    err << "impact: " << a.scene
+        << ": out of memory while building the model (it needs more memory than this machine "
+           "has); nothing written\n";
+    return 2;
+  } catch (const std::exception& e) {
+    // Not a SceneError, so not foreseen; still a scene that cannot be run.
+    err << "impact: " << a.scene << ": cannot build the model: " << e.what() << "\n";
     return 2;
   }
   if (a.command == "check") {
     describe(*sim, out);
     return 0;
   }
-  RunResult r;
-  try {
-    r = sim->run();
-  } catch (const std::exception& e) {
-    err << "impact: " << e.what() << "\n";
+  const RunResult r = [&] {
+    const StopSignals stop_signals;
+    return sim->run();
+  }();
+  if (r.exit_code == 4) {
+    err << "impact: cannot write the outputs: " << r.diagnostic << "\n  ("
+        << output_folder_origin(a, *sim)
+        << (r.summary_written ? "; summary.json says status output_failed)\n" : ")\n");
     return 4;
+  }
+  if (r.status == "interrupted") {
+    err << "impact: " << r.diagnostic << "; its frame, history row and summary.json are written\n";
+    return r.exit_code;
   }
   if (a.plot && !plot_history(sim->output_dir(), err)) return r.exit_code == 3 ? 3 : 4;
   if (r.exit_code == 3) {
@@ -389,6 +480,36 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
           << "%\n";
   }
   return 0;
+}
+
+}  // namespace
+
+int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+  Args a;
+  try {
+    a = parse(argv);
+  } catch (const UsageError& e) {
+    err << "impact: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  if (!a.help.empty()) {
+    out << a.help;
+    return 0;
+  }
+  // Nothing ends in std::terminate: what escapes the command is reported
+  // with an exit status of the contract (README "Outputs").
+  try {
+    return run_command(a, out, err);
+  } catch (const std::bad_alloc&) {
+    err << "impact: out of memory (the model needs more memory than this machine has)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "impact: internal error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    err << "impact: internal error (an exception of unknown type)\n";
+    return 1;
+  }
 }
 
 }  // namespace impact

@@ -6,6 +6,7 @@
 #include "output/frame_writer.hpp"
 
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <set>
 #include <stdexcept>
 #include <system_error>
+#include <unistd.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -169,6 +171,27 @@ std::string error_code_text(unsigned long code) {
   }
 }
 
+// The temporary file being written (one at a time: outputs are written by
+// the thread that runs the step), for remove_pending_tmp(). The path is
+// copied into a fixed buffer before the flag is raised, so that a signal
+// handler reads a whole path; a path longer than the buffer is not
+// registered (its .tmp could then survive a second signal).
+char g_pending_tmp[4096];
+std::atomic<bool> g_pending{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "read from a signal handler");
+
+class PendingTmp {
+ public:
+  explicit PendingTmp(const std::string& tmp) {
+    if (tmp.size() >= sizeof g_pending_tmp) return;
+    std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
+    g_pending.store(true);
+  }
+  ~PendingTmp() { g_pending.store(false); }
+  PendingTmp(const PendingTmp&) = delete;
+  PendingTmp& operator=(const PendingTmp&) = delete;
+};
+
 void remove_quietly(const std::string& p) {
   std::error_code ec;
   fs::remove(p, ec);
@@ -179,8 +202,8 @@ void rename_or_throw(const std::string& tmp, const std::string& path, const char
   fs::rename(tmp, path, ec);
   if (ec) {
     remove_quietly(tmp);
-    throw std::runtime_error(std::string(who) + "(" + path + "): cannot rename " + tmp +
-                             " onto it: " + ec.message());
+    throw OutputError(std::string(who) + "(" + path + "): cannot rename " + tmp +
+                      " onto it: " + ec.message());
   }
 }
 
@@ -249,6 +272,7 @@ void write_vtu(const std::string& path, const FrameData& frame) {
   }
 
   const std::string tmp = path + ".tmp";
+  const PendingTmp pending(tmp);
   std::string vtk_errors;
   vtkNew<vtkCallbackCommand> observer;
   observer->SetCallback(on_vtk_error);
@@ -281,9 +305,13 @@ void write_vtu(const std::string& path, const FrameData& frame) {
     } else if (code != vtkErrorCode::NoError) {
       what += ": " + error_code_text(code);
     }
-    fail(path, what);
+    throw OutputError("write_vtu(" + path + "): " + what);
   }
   rename_or_throw(tmp, path, "write_vtu");
+}
+
+void remove_pending_tmp() noexcept {
+  if (g_pending.load()) ::unlink(g_pending_tmp);
 }
 
 void PvdCollection::add(double time, const std::string& file) { add(time, file, 0); }
@@ -318,19 +346,20 @@ void PvdCollection::write() const {
 
 void atomic_write_text(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
+  const PendingTmp pending(tmp);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw std::runtime_error("atomic_write_text(" + path + "): cannot open " + tmp + ": " +
-                               std::strerror(errno));
+      throw OutputError("atomic_write_text(" + path + "): cannot open " + tmp + ": " +
+                        std::strerror(errno));
     }
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.close();
     if (!out) {
       const int err = errno;
       remove_quietly(tmp);
-      throw std::runtime_error("atomic_write_text(" + path + "): cannot write " + tmp + ": " +
-                               std::strerror(err));
+      throw OutputError("atomic_write_text(" + path + "): cannot write " + tmp + ": " +
+                        std::strerror(err));
     }
   }
   rename_or_throw(tmp, path, "atomic_write_text");

@@ -79,6 +79,22 @@ Simulation::Simulation(Model model, RunOptions options)
                                          "); set time_step.allow_unstable: true to run it anyway");
   }
   dt_initial_ = choose_step();
+  // A step so small that the run would never end (cfl 1e-300, a fixed
+  // 1e-300): refused with the count, as impact check estimates it from the
+  // first step (a lower bound: the step can fall as elements distort).
+  {
+    const double dt = ts.fixed ? *ts.fixed : ts.cfl * stable_step();
+    const double steps = std::ceil(model_.def.end_time / dt);
+    if (!(steps <= ts.max_steps)) {
+      const SourceRef& at = ts.fixed                   ? ts.fixed_where
+                            : ts.cfl_where.key.empty() ? ts.where
+                                                       : ts.cfl_where;
+      throw SceneError(at, "about " + fmt(steps) + " steps to end_time " +
+                               fmt(model_.def.end_time) + " s (step " + fmt(dt) +
+                               " s at the start), more than time_step.max_steps = " +
+                               fmt(ts.max_steps) + "; raise time_step.max_steps to run it");
+    }
+  }
   double e0 = 0;
   for (int i = 0; i < model_.state.size(); ++i)
     if (model_.rigid_of_node[i] < 0)
@@ -237,15 +253,18 @@ bool Simulation::step() {
   result_.dt_min = std::min(result_.dt_min, st.dt_next);
   result_.dt_max = std::max(result_.dt_max, st.dt_next);
   const bool final = st.t >= model_.def.end_time * (1 - 1e-12);
+  // A signal asked the run to stop: this step's outputs are its last.
+  const int signal = options_.interrupt ? static_cast<int>(*options_.interrupt) : 0;
   // Outputs are written here, before the positions advance, so that every
   // output of a step is at the one time level t^n (positions, v^n, energies).
-  if (writer_) writer_->write(StepView{model_, times_, energies_}, final);
+  if (writer_) writer_->write(StepView{model_, times_, energies_}, final || signal != 0);
   if (on_step) on_step(*this);
   lap(6);
-  if (final) {
+  if (final || signal != 0) {
     finished_ = true;
     result_.steps = st.step;
     result_.final_time = st.t;
+    if (!final) interrupted(signal);
     return false;
   }
   advance_positions(model_, st);
@@ -261,12 +280,35 @@ bool Simulation::step() {
   return true;
 }
 
+void Simulation::interrupted(int signal) {
+  const std::string name = signal == SIGINT    ? "SIGINT"
+                           : signal == SIGTERM ? "SIGTERM"
+                                               : "signal " + std::to_string(signal);
+  result_.status = "interrupted";
+  result_.diagnostic = "interrupted by " + name + " at t = " + fmt(times_.t) + " s, step " +
+                       std::to_string(times_.step);
+  result_.exit_code = 128 + signal;
+}
+
 RunResult Simulation::run() {
   const auto start = Clock::now();
-  if (options_.write) {
-    writer_ = std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
-  }
-  while (step()) {
+  // An output that cannot be written stops the run (exit status 4): the
+  // summary says so where it can still be written; when the folder itself
+  // cannot be made nothing is written.
+  auto output_failed = [&](const OutputError& e) {
+    result_.status = "output_failed";
+    result_.diagnostic = e.what();
+    result_.exit_code = 4;
+  };
+  try {
+    if (options_.write) {
+      writer_ = std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
+      writer_->open_history(model_);
+    }
+    while (step()) {
+    }
+  } catch (const OutputError& e) {
+    output_failed(e);
   }
   result_.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result_.energies = energies_;
@@ -274,7 +316,12 @@ RunResult Simulation::run() {
   if (!std::isfinite(result_.dt_min)) result_.dt_min = 0;
   if (writer_) {
     writer_->finish_progress();
-    writer_->summary(model_, result_);
+    try {
+      writer_->summary(model_, result_);
+      result_.summary_written = true;
+    } catch (const OutputError& e) {
+      if (result_.exit_code != 4) output_failed(e);
+    }
   }
   return result_;
 }

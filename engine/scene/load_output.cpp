@@ -5,21 +5,29 @@
 namespace impact::scene_reader {
 namespace {
 
-const Names kFields{"displacement",   "velocity",    "acceleration", "stress",   "contact_force",
-                    "plastic_strain", "temperature", "von_mises",    "pressure", "body"};
+// The frame fields written (output/write_outputs.cpp); "body" names the
+// body in every frame's field data, listed or not. acceleration is not
+// written by this version: refused, never ignored.
+const Names kFields{"displacement", "velocity",  "stress",   "contact_force", "plastic_strain",
+                    "temperature",  "von_mises", "pressure", "body"};
+const Names kFieldsLater{"acceleration"};
 const Names kBodyQuantities{"bbox", "velocity", "position", "energy", "angular_velocity"};
 const Names kPairQuantities{"normal_force", "tangential_force"};
+// The most history rows a run may write (end_time / history_interval).
+constexpr double kMaxHistoryRows = 1e8;
 
 }  // namespace
 
 void SceneReader::read_output(const Map& root) {
   OutputDef& out = s_.output;
   out.where = root.where_of("output");
+  out.dir_where = root.value().where_of_child("output.dir");
   // SCENE.md is silent: 200 history rows over the run.
   out.history_interval = s_.end_time / 200;
   const auto v = root.find("output");
   if (!v) return;
   const Map m(*v, {"dir", "frames", "fields", "history_interval", "probes"});
+  out.dir_where = m.where_of("dir");
   if (auto x = m.find("dir")) {
     out.dir = x->text();
     if (out.dir.empty()) x->fail("must not be empty");
@@ -28,13 +36,22 @@ void SceneReader::read_output(const Map& root) {
   if (auto x = m.find("fields")) {
     out.fields.clear();
     for (const Value& f : x->items()) {
-      const std::string name = f.choice("field", kFields);
+      const std::string name = f.choice("field", kFields, kFieldsLater);
       if (std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end())
         f.fail("listed twice");
       out.fields.push_back(name);
     }
   }
-  if (auto x = m.find("history_interval")) out.history_interval = x->positive();
+  if (auto x = m.find("history_interval")) {
+    out.history_interval = x->positive();
+    // A row is written per interval: a tiny interval is a run that never
+    // ends (1e-300 spun in the row loop) and a file without bound.
+    const double rows = s_.end_time / out.history_interval;
+    if (!(rows <= kMaxHistoryRows))
+      x->fail("gives " + number_text(rows) + " history rows over end_time " +
+              number_text(s_.end_time) + " s, more than the limit of " +
+              number_text(kMaxHistoryRows) + " rows: give a larger interval");
+  }
   if (auto x = m.find("probes")) {
     for (const Value& item : x->items()) {
       const ProbeDef p = read_probe(item);
