@@ -9,6 +9,9 @@
 // effective mass. Against a body's facet the masters take -N_i f. A force
 // like any other: predict_velocities adds it, account_energy counts its work
 // (stored in the springs while they are compressed).
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -44,8 +47,13 @@ void apply_penalty_contacts(Model& m, const StepTimes& st,
     p.tangential_force = Vec3::Zero();
     p.active = 0;
   }
-  for (auto* a : {&s.f_contact, &s.fc_normal, &s.fc_tangent, &s.fc_surface_velocity})
-    std::fill(a->begin(), a->end(), Vec3::Zero());
+  // The four per-node arrays cleared in parallel: serially they were most of
+  // the step's serial time (perf, 97k elastic block, 1 thread).
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
+        for (auto* a : {&s.f_contact, &s.fc_normal, &s.fc_tangent, &s.fc_surface_velocity})
+          std::fill(a->begin() + r.begin(), a->begin() + r.end(), Vec3::Zero());
+      });
   const double dtn = st.dt_n > 0 ? st.dt_n : st.dt_next;
   auto add = [&](ContactPair& pair, int node, const PenaltyForce& f) {
     s.f_contact[node] += f.normal + f.tangent;
