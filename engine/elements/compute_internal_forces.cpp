@@ -16,8 +16,9 @@
 //   "Time step control"), L = L_S, the distorted-element bound of
 //   element_kernel.hpp (V / A_max for a rectangular hex8, A / l_max for a
 //   rectangular quad4).
-// tet4 and tri3 (simplex_kernels.cpp) and hex8_full (hex8_full.cpp) have
-// their own kernels; this file dispatches once per chunk.
+// The one-point hex8 runs in SIMD lanes (hex8_lanes.hpp, the same formulas
+// as below), tet4 and tri3 in simplex_kernels.cpp, hex8_full in
+// hex8_full.cpp; this file has quad4's and dispatches once per chunk.
 //
 // Materials with an equation of state (materials::has_eos) keep an internal
 // energy per point, which they update from the work of the step measured

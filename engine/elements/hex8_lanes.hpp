@@ -1,11 +1,14 @@
 // The one-point hex8 kernel over W elements at once (DESIGN.md stage 1;
 // the formulas and their sources in compute_internal_forces.cpp's comment).
 //
-// What it buys, measured (tests/bench/README.md, bench_step and
-// bench_taylor): the element loop of the one-point hex8 as structure-of-
-// arrays lanes, so that the compiler's vector instructions do W elements per
-// instruction: SSE2 (2 doubles) in the portable build, AVX2 (4) where the
-// processor has it (hex8_lanes_avx2.cpp, chosen at run time).
+// The element loop of the one-point hex8 as structure-of-arrays lanes, so
+// that the compiler's vector instructions do W = 4 elements at once: as two
+// SSE2 pairs in the portable build, as one AVX2 vector where the processor
+// has it (hex8_lanes_avx2.cpp, chosen at run time). What it buys, measured
+// on the 3D Taylor bar with the finite-strain J2 update, 1 thread, against
+// the scalar kernel it replaced: 1.010 -> 0.626 us per element-cycle over
+// its first 5 us, with that history byte-identical (tests/bench/README.md
+// has the full runs, with the other changes of issue 12).
 //
 // Bitwise the same as one element at a time: every lane runs exactly the
 // operations of the scalar kernel in the same order (no reassociation, the
