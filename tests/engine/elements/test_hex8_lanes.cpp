@@ -83,6 +83,7 @@ template <class T>
 void expect_same(const std::vector<T>& a, const std::vector<T>& b, const char* what,
                  const std::string& label) {
   ASSERT_EQ(a.size(), b.size()) << what;
+  if (a.empty()) return;  // (memcmp takes no null pointer, even for 0 bytes)
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)), 0)
       << what << " differ (" << label << ")";
 }
