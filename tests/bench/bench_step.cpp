@@ -16,6 +16,10 @@
 //   speedup      1-thread time / this time, for the same material and size
 //                (the 1-thread run just before; absent when it was filtered out)
 //   label        the share of each stage of the step (StepProfile), in %
+// and hex8_kernel/n/kernel: the one-point hex8 kernel's scalar, portable and
+// AVX2 builds on the elastic 97k block, 1 thread, with vs_scalar (the
+// scalar build's time / this one's):
+//   ./build/release/tests/bench/bench_step --benchmark_filter=hex8_kernel
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -26,6 +30,8 @@
 #include <string>
 #include <utility>
 
+#include "elements/compute_internal_forces.hpp"
+#include "elements/element_kernel.hpp"
 #include "run/simulation.hpp"
 #include "setup/build_model.hpp"
 
@@ -137,6 +143,41 @@ void step_block(benchmark::State& state, const std::string& material) {
   state.SetLabel(label);
 }
 
+// The one-point hex8 kernel's builds on the same block (elastic, 1 thread):
+// scalar (one lane: the old kernel's operations, element by element),
+// portable (four lanes, the build's SSE2) and avx2 (four lanes, AVX2, where
+// the processor has it). Counters: elem_cycle, and vs_scalar = the scalar
+// run's time per element-cycle / this one's (the scalar run just before).
+void kernel_block(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto kernel = static_cast<Hex8Kernel>(state.range(1));
+  if (kernel == Hex8Kernel::avx2 && !kernel::avx2_supported()) {
+    state.SkipWithError("this processor has no AVX2");
+    return;
+  }
+  set_hex8_kernel(kernel);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+  Simulation sim(cached_model("elastic", n), RunOptions{"", true, false, 1});
+  for (int k = 0; k < 5; ++k) sim.step();
+  const double elements = sim.model().element_count();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state)
+    if (!sim.step()) {
+      state.SkipWithError("the run stopped: use a shorter --benchmark_min_time");
+      break;
+    }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.SetLabel(hex8_kernel_name());
+  set_hex8_kernel(Hex8Kernel::automatic);
+  if (state.error_occurred()) return;
+  const double cycles = elements * static_cast<double>(state.iterations());
+  state.counters["elem_cycle"] =
+      benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  static double scalar = 0;
+  if (kernel == Hex8Kernel::scalar) scalar = wall / cycles;
+  if (scalar > 0) state.counters["vs_scalar"] = scalar / (wall / cycles);
+}
+
 // The best of the repetitions (--benchmark_repetitions), as the driver
 // before Google Benchmark printed.
 double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
@@ -155,6 +196,14 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->ComputeStatistics("min", minimum);
   }
+  benchmark::RegisterBenchmark("hex8_kernel", kernel_block)
+      ->ArgNames({"n", "kernel"})
+      ->Args({46, static_cast<int>(Hex8Kernel::scalar)})
+      ->Args({46, static_cast<int>(Hex8Kernel::portable)})
+      ->Args({46, static_cast<int>(Hex8Kernel::avx2)})
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond)
+      ->ComputeStatistics("min", minimum);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
