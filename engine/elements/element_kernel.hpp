@@ -12,6 +12,11 @@
 #include "elements/hex8.hpp"
 #include "model/model.hpp"
 
+// lane_math.hpp's functions for one lane, in impact::kernel::scalar.
+#define LANE_MATH_NS scalar
+#include "elements/lane_math.hpp"
+#undef LANE_MATH_NS
+
 namespace impact::kernel {
 
 constexpr int kChunk = 128;
@@ -132,53 +137,12 @@ inline double bulk_viscosity_and_step(double rho, double L, double c, double ev,
 // uniform-strain ones and is 20x softer; it does not enter (the stable-step
 // test includes it in what it measures).
 
-// cos(acos(r) / 3) for r in [-1, 1], the largest root t of 4 t^3 - 3 t = r,
-// without trigonometric calls: with u = sqrt((1 + r) / 2) = cos(phi),
-// t = cos(2 phi / 3) is analytic in u on [0, 1] (the square-root branch point
-// of t(r) at r = -1 goes into u). Its 12-term Chebyshev interpolant on [0, 1]
-// (at the Chebyshev nodes), rewritten exactly as a degree-11 polynomial in
-// x = 2 u - 1, is within 1.22e-11 of it (measured on 200,001 points; 16 terms
-// give 7e-15, which the step does not need). Evaluated by Estrin's scheme: a
-// dependency chain of 4 multiply-adds where Horner or Clenshaw has 11, which
-// the element loop felt. Raised by 2e-11 to be an upper bound.
-inline double cos_third_acos_bound(double r) {
-  static constexpr double kM[12] = {
-      0.7660444431275519,      0.24740906632031995,     -0.015509189053053278,
-      0.002466352997502604,    -0.0005041175435023539,  0.00011642333797109068,
-      -2.8950033708952105e-05, 7.5499831055185025e-06,  -1.979265721985257e-06,
-      5.474111522592769e-07,   -2.0722215765545116e-07, 5.994715953268799e-08};
-  const double u = std::sqrt(0.5 * (1 + r));
-  const double x = 2 * u - 1, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-  const double p01 = kM[0] + kM[1] * x, p23 = kM[2] + kM[3] * x, p45 = kM[4] + kM[5] * x;
-  const double p67 = kM[6] + kM[7] * x, p89 = kM[8] + kM[9] * x, pab = kM[10] + kM[11] * x;
-  const double q0 = p01 + p23 * x2, q1 = p45 + p67 * x2, q2 = p89 + pab * x2;
-  return q0 + q1 * x4 + q2 * x8 + 2e-11;
-}
-
-// The largest eigenvalue of a symmetric positive semi-definite 3x3 matrix
-// (a00 a11 a22 a01 a12 a02), by the closed form of Smith (1961), "Eigenvalues
-// of a symmetric 3x3 matrix", Comm. ACM 4(4) 168: with q = tr / 3,
-// p = sqrt(|A - q I|^2 / 6), r = det((A - q I) / p) / 2 in [-1, 1],
-// lambda_max = q + 2 p cos(acos(r) / 3); an upper bound within 1e-10 wherever
-// r is not within round-off of -1 (the interpolant's margin, times 2 p). Where the largest
-// eigenvalue is double (a square-section brick) r = -1 and the round-off of
-// r enters under a square root: there it is within 1e-8, either side (the
-// same with acos from libm), which is nothing against a cfl below 1. Rejected: Newton on the
-// characteristic polynomial from an upper bound, which converges only linearly onto a double root
-// (2% high after three steps on a 1:1:1.35 brick); acos and cos from libm, which cost 3% of the
-// hex8 element loop where the interpolant costs a third of that.
+// The stable length's numerics, one lane (their derivation and sources in
+// lane_math.hpp, which the lane kernel shares).
+inline double cos_third_acos_bound(double r) { return scalar::cos_third_acos_bound(r); }
 inline double largest_eigenvalue_bound(double a00, double a11, double a22, double a01, double a12,
                                        double a02) {
-  const double q = (a00 + a11 + a22) / 3.0;
-  const double d0 = a00 - q, d1 = a11 - q, d2 = a22 - q;
-  const double p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2 * (a01 * a01 + a12 * a12 + a02 * a02);
-  if (!(p2 > 1e-28 * q * q)) return q * (1 + 1e-13);  // isotropic (a cube, a regular tet)
-  const double p = std::sqrt(p2 / 6.0);
-  // det((A - q I) / p) = det(A - q I) / p^3.
-  const double det =
-      d0 * (d1 * d2 - a12 * a12) - a01 * (a01 * d2 - a12 * a02) + a02 * (a01 * a12 - d1 * a02);
-  const double r = std::clamp(0.5 * det / (p * p * p), -1.0, 1.0);
-  return (q + 2 * p * cos_third_acos_bound(r)) * (1 + 1e-13);
+  return scalar::largest_eigenvalue_bound(a00, a11, a22, a01, a12, a02);
 }
 
 // L_S in 3D from B_I = dV/dx_I (bx, by, bz over n corners).

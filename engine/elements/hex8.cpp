@@ -1,5 +1,11 @@
 #include "elements/hex8.hpp"
 
+// lane_math.hpp's volume gradient for one lane (this file does not include
+// element_kernel.hpp, which brings the same functions in the same namespace).
+#define LANE_MATH_NS scalar
+#include "elements/lane_math.hpp"
+#undef LANE_MATH_NS
+
 #include <cmath>
 
 namespace impact::hex8 {
@@ -21,41 +27,7 @@ double shape(int i, const double* p) {
 
 double volume_gradient(const double* x, const double* y, const double* z, double* dvdx,
                        double* dvdy, double* dvdz) {
-  constexpr const VolumeTable& kTable = kVolumeTable;
-  constexpr int np = kTable.pairs;
-  double cx[np], cy[np], cz[np];
-#pragma GCC unroll 32
-  for (int p = 0; p < np; ++p) {
-    const int j = kTable.pj[p], k = kTable.pk[p];
-    cx[p] = y[j] * z[k] - y[k] * z[j];
-    cy[p] = z[j] * x[k] - z[k] * x[j];
-    cz[p] = x[j] * y[k] - x[k] * y[j];
-  }
-  constexpr double kTwelfth = 1.0 / 12.0;
-  double v = 0;
-#pragma GCC unroll 8
-  for (int i = 0; i < 8; ++i) {
-    double sx = 0, sy = 0, sz = 0;
-#pragma GCC unroll 9
-    for (int t = 0; t < 9; ++t) {
-      const int p = kTable.term_pair[i][t];
-      if (kTable.term_sign[i][t] > 0) {
-        sx += cx[p];
-        sy += cy[p];
-        sz += cz[p];
-      } else {
-        sx -= cx[p];
-        sy -= cy[p];
-        sz -= cz[p];
-      }
-    }
-    dvdx[i] = kTwelfth * sx;
-    dvdy[i] = kTwelfth * sy;
-    dvdz[i] = kTwelfth * sz;
-    v += x[i] * dvdx[i] + y[i] * dvdy[i] + z[i] * dvdz[i];
-  }
-  // V is homogeneous of degree 3 in the coordinates: V = (1/3) sum_I x_I . dV/dx_I.
-  return v / 3.0;
+  return kernel::scalar::volume_gradient(x, y, z, dvdx, dvdy, dvdz);
 }
 
 void mass_weights(const double* x, const double* y, const double* z, double* w) {

@@ -40,6 +40,11 @@
 #error "define HEX8_LANES_NS before including hex8_lanes.hpp"
 #endif
 
+// The lane types and the shared numerics, in this build's namespace.
+#define LANE_MATH_NS HEX8_LANES_NS
+#include "elements/lane_math.hpp"
+#undef LANE_MATH_NS
+
 namespace impact::kernel::HEX8_LANES_NS {
 
 // Hourglass base vectors are scaled to unit length on the parent element
@@ -48,130 +53,6 @@ namespace impact::kernel::HEX8_LANES_NS {
 // (16 kappa / 8 for a cube at dt = L / c), so kappa = 0.1 takes ~20% a step:
 // firm against hourglassing, far from the explicit limit (which is 2).
 constexpr double kInvSqrt8 = 0.35355339059327376220;
-
-// --------------------------------------------------------------- lane types
-//
-// D is double (one lane) or a GCC vector of W doubles; the helpers below
-// give both the same interface.
-typedef double v4d __attribute__((vector_size(32)));
-
-template <class D>
-constexpr int lanes() {
-  if constexpr (sizeof(D) == sizeof(double))
-    return 1;
-  else
-    return sizeof(D) / sizeof(double);
-}
-
-template <class D>
-inline D splat(double v) {
-  if constexpr (lanes<D>() == 1)
-    return v;
-  else
-    return D{} + v;
-}
-
-inline double& lane(double& a, int) { return a; }
-inline double lane(const double& a, int) { return a; }
-inline double& lane(v4d& a, int l) { return a[l]; }
-inline double lane(const v4d& a, int l) { return a[l]; }
-
-// a where m (a comparison of the same lanes) holds, else b.
-inline double select(bool m, double a, double b) { return m ? a : b; }
-template <class M>
-inline v4d select(M m, v4d a, v4d b) {
-  return m ? a : b;
-}
-
-// sqrt per lane: IEEE square roots, bitwise those of std::sqrt (this file's
-// translation units are built with -fno-math-errno so that the loop is one
-// vector instruction).
-inline double vsqrt(double a) { return __builtin_sqrt(a); }
-inline v4d vsqrt(v4d a) {
-  v4d r;
-  for (int l = 0; l < 4; ++l) r[l] = __builtin_sqrt(a[l]);
-  return r;
-}
-
-// std::clamp(r, -1, 1) lane by lane (NaN stays NaN, as std::clamp's
-// comparisons leave it).
-template <class D>
-inline D clamp_unit(D r) {
-  const D one = splat<D>(1.0), minus_one = splat<D>(-1.0);
-  r = select(r < minus_one, minus_one, r);
-  return select(one < r, one, r);
-}
-
-// ------------------------------------------------------------ the geometry
-
-// dV/dx_I and V (hex8::volume_gradient, lane by lane, the same order).
-template <class D>
-inline D volume_gradient(const D* x, const D* y, const D* z, D* dx, D* dy, D* dz) {
-  constexpr const hex8::VolumeTable& t = hex8::kVolumeTable;
-  D cx[t.pairs], cy[t.pairs], cz[t.pairs];
-#pragma GCC unroll 32
-  for (int p = 0; p < t.pairs; ++p) {
-    const int j = t.pj[p], k = t.pk[p];
-    cx[p] = y[j] * z[k] - y[k] * z[j];
-    cy[p] = z[j] * x[k] - z[k] * x[j];
-    cz[p] = x[j] * y[k] - x[k] * y[j];
-  }
-  const D twelfth = splat<D>(1.0 / 12.0);
-  D v = splat<D>(0.0);
-#pragma GCC unroll 8
-  for (int i = 0; i < 8; ++i) {
-    D sx = splat<D>(0.0), sy = splat<D>(0.0), sz = splat<D>(0.0);
-#pragma GCC unroll 9
-    for (int k = 0; k < 9; ++k) {
-      const int p = t.term_pair[i][k];
-      if (t.term_sign[i][k] > 0) {
-        sx += cx[p];
-        sy += cy[p];
-        sz += cz[p];
-      } else {
-        sx -= cx[p];
-        sy -= cy[p];
-        sz -= cz[p];
-      }
-    }
-    dx[i] = twelfth * sx;
-    dy[i] = twelfth * sy;
-    dz[i] = twelfth * sz;
-    v += x[i] * dx[i] + y[i] * dy[i] + z[i] * dz[i];
-  }
-  return v / splat<D>(3.0);
-}
-
-// kernel::cos_third_acos_bound (element_kernel.hpp), lane by lane.
-template <class D>
-inline D cos_third_acos_bound(D r) {
-  static constexpr double kM[12] = {
-      0.7660444431275519,      0.24740906632031995,     -0.015509189053053278,
-      0.002466352997502604,    -0.0005041175435023539,  0.00011642333797109068,
-      -2.8950033708952105e-05, 7.5499831055185025e-06,  -1.979265721985257e-06,
-      5.474111522592769e-07,   -2.0722215765545116e-07, 5.994715953268799e-08};
-  const D u = vsqrt(0.5 * (1 + r));
-  const D x = 2 * u - 1, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-  const D p01 = kM[0] + kM[1] * x, p23 = kM[2] + kM[3] * x, p45 = kM[4] + kM[5] * x;
-  const D p67 = kM[6] + kM[7] * x, p89 = kM[8] + kM[9] * x, pab = kM[10] + kM[11] * x;
-  const D q0 = p01 + p23 * x2, q1 = p45 + p67 * x2, q2 = p89 + pab * x2;
-  return q0 + q1 * x4 + q2 * x8 + 2e-11;
-}
-
-// kernel::largest_eigenvalue_bound, lane by lane (its early return a select).
-template <class D>
-inline D largest_eigenvalue_bound(D a00, D a11, D a22, D a01, D a12, D a02) {
-  const D q = (a00 + a11 + a22) / 3.0;
-  const D d0 = a00 - q, d1 = a11 - q, d2 = a22 - q;
-  const D p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2 * (a01 * a01 + a12 * a12 + a02 * a02);
-  const D p = vsqrt(p2 / 6.0);
-  const D det =
-      d0 * (d1 * d2 - a12 * a12) - a01 * (a01 * d2 - a12 * a02) + a02 * (a01 * a12 - d1 * a02);
-  const D r = clamp_unit(0.5 * det / (p * p * p));
-  const D general = (q + 2 * p * cos_third_acos_bound(r)) * (1 + 1e-13);
-  const D isotropic = q * (1 + 1e-13);
-  return select(1e-28 * q * q < p2, general, isotropic);
-}
 
 // ------------------------------------------------------------ the chunk
 
@@ -204,8 +85,7 @@ inline void store(double* a, int k, D v) {
 // Pass 1 for elements k0 .. k0 + n of the chunk (n <= W; the lanes past n
 // repeat the last element, computed and not stored).
 template <class D>
-void geometry(Model& m, ElementBatch& b, int e0, int k0, int n, ChunkArrays& a,
-              bool hourglass) {
+void geometry(Model& m, ElementBatch& b, int e0, int k0, int n, ChunkArrays& a, bool hourglass) {
   constexpr int W = lanes<D>();
   const Vec3* X = m.state.x.data();
   const Vec3* V = m.state.v.data();
@@ -405,9 +285,8 @@ void forces(Model& m, ElementBatch& b, int e0, int k0, int n, const ChunkArrays&
 // viscosity with the wave speed of the last pass (compute_internal_forces.cpp,
 // "Materials with an equation of state"); one element, scalar: the shock
 // scenes' path, not the one the lanes are for.
-inline void eos_work(Model& m, ElementBatch& b, int e, const ChunkArrays& a, int k,
-                     double dt_prev, Coefficients q, double rho0, materials::PointWork& work,
-                     double& q_eos) {
+inline void eos_work(Model& m, ElementBatch& b, int e, const ChunkArrays& a, int k, double dt_prev,
+                     Coefficients q, double rho0, materials::PointWork& work, double& q_eos) {
   const int* c = &b.conn[8 * static_cast<std::size_t>(e)];
   const Vec3* X = m.state.x.data();
   const Vec3* V = m.state.v.data();
