@@ -153,10 +153,7 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
     ws.surface_active.resize(nodes.size());
     tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
       for (int k = r.begin(); k < r.end(); ++k) {
-        const int i = nodes[k];
-        const auto& c = m.info.constraint[i];
-        ws.surface_active[k] = 0;
-        if (c[0] && c[1] && c[2]) continue;  // fully constrained: nothing to solve
+        const int i = nodes[k];  // not fully constrained (ContactPair::candidates)
         SurfacePoint sp = surf.surface.project(s.x[i]);
         sp.gap -= radius;
         const Vec3 v =
