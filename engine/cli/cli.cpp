@@ -34,6 +34,7 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  impact run SCENE.yaml [--out DIR] [--threads N] [--set KEY=VALUE ...] [--quiet] [--plot]\n"
+    "             [--resume DIR]\n"
     "  impact check SCENE.yaml [--threads N] [--set KEY=VALUE ...]\n"
     "  impact study STUDY.yaml [--out DIR]   (not implemented yet)\n"
     "  impact --help | impact run --help\n";
@@ -43,7 +44,8 @@ const char* kExitStatus =
     "than memory (nothing written), 3 unstable run, 4 an output cannot be written\n"
     "(the message names the file and --out or output.dir; also a failed --plot),\n"
     "130 / 143 interrupted by SIGINT / SIGTERM (the step's frame, history row and\n"
-    "summary.json with status interrupted written; a second signal exits at once)";
+    "summary.json with status interrupted written, and a checkpoint where\n"
+    "output.checkpoint_interval asks for them; a second signal exits at once)";
 
 // A command line that cli_main refuses with exit status 2 and the usage.
 struct UsageError : std::invalid_argument {
@@ -51,7 +53,7 @@ struct UsageError : std::invalid_argument {
 };
 
 struct Args {
-  std::string command, scene, out;
+  std::string command, scene, out, resume;
   int threads = 0;
   bool quiet = false, plot = false;
   std::vector<std::string> sets;
@@ -143,6 +145,13 @@ Args parse(const std::vector<std::string>& argv) {
           "use N worker threads (default: all cores); results are\n"
           "bitwise identical for any N");
   sets(run);
+  run->add_option("--resume", a.resume,
+                   "continue the run whose outputs are in DIR from its checkpoint\n"
+                   "(DIR/checkpoint.bin, written every output.checkpoint_interval);\n"
+                   "the same scene and --set options; the outputs go on in DIR,\n"
+                   "bitwise those of an uninterrupted run")
+      ->type_name("DIR")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   run->add_flag("-q,--quiet", a.quiet, "no progress line and no profile on stderr");
   run->add_flag("--plot", a.plot,
                 "draw DIR/history.png (energies and energy error against\n"
@@ -428,6 +437,17 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
           << " used (the cores available to this process)\n";
     opts.interrupt = &g_signal;
     sim = std::make_unique<Simulation>(build_model(def), opts);
+    if (!a.resume.empty()) {
+      if (!a.out.empty() && a.out != a.resume) {
+        err << "impact: --resume " << a.resume << " continues the outputs in " << a.resume
+            << ": give no --out, or the same folder\n";
+        return 2;
+      }
+      sim->resume(a.resume);
+    }
+  } catch (const CheckpointError& e) {
+    err << "impact: cannot resume: " << e.what() << "; nothing written\n";
+    return 2;
   } catch (const SceneError& e) {
     err << "impact: " << e.what() << "\n";
     return 2;

@@ -141,6 +141,41 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
   predicted_.resize(bodies_.size());
 }
 
+void BodyContactSearch::save(ByteSink& out) const {
+  out.tag("MORTAR  ");
+  out.put<std::uint64_t>(mortar_cache_.size());
+  for (const auto& caches : mortar_cache_) {
+    out.put<std::uint64_t>(caches.size());
+    for (const MortarCache& c : caches) {
+      out.put<std::uint8_t>(c.valid);
+      out.put_vector(c.masters);
+      out.put_vector(c.offsets);
+      out.put(c.integrals);
+    }
+  }
+}
+
+void BodyContactSearch::load(ByteSource& in) {
+  in.expect("MORTAR  ");
+  const auto n = in.get<std::uint64_t>();
+  if (n != mortar_cache_.size())
+    in.fail("of another model: " + std::to_string(n) + " contact pair directions, " +
+            std::to_string(mortar_cache_.size()) + " in this model");
+  for (auto& caches : mortar_cache_) {
+    // Sized on a pair direction's first mortar step: 0 before it, else its
+    // slave surface's facet count.
+    const auto facets = in.get<std::uint64_t>();
+    if (facets > in.remaining()) in.fail("damaged: more facets than the file holds");
+    caches.assign(facets, MortarCache{});
+    for (MortarCache& c : caches) {
+      c.valid = in.get<std::uint8_t>() != 0;
+      in.get_vector(c.masters);
+      in.get_vector(c.offsets);
+      c.integrals = in.get<MortarFacet>();
+    }
+  }
+}
+
 BodyContactSearch::~BodyContactSearch() = default;
 BodyContactSearch::BodyContactSearch(BodyContactSearch&&) noexcept = default;
 BodyContactSearch& BodyContactSearch::operator=(BodyContactSearch&&) noexcept = default;

@@ -18,6 +18,7 @@
 #include "candidate_search.hpp"
 #include "contact/contact_geometry.hpp"
 #include "contact/mortar.hpp"
+#include "model/checkpoint_io.hpp"
 #include "model/boundary.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
@@ -40,6 +41,11 @@ class BodyContactSearch {
   // Replaces `out` by the contacts of the penalty body pairs: candidates on
   // x^n, active when g^n < 0.
   void detect_penalty(const Model& m, std::vector<ContactPoint>& out);
+
+  // The state a step leaves for the next (a checkpoint, README "Restart"):
+  // the mortar integrals kept per slave facet. The rest is rebuilt each step.
+  void save(ByteSink& out) const;
+  void load(ByteSource& in);
 
  private:
   struct PairDirection {

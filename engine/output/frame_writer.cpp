@@ -180,18 +180,6 @@ char g_pending_tmp[4096];
 std::atomic<bool> g_pending{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "read from a signal handler");
 
-class PendingTmp {
- public:
-  explicit PendingTmp(const std::string& tmp) {
-    if (tmp.size() >= sizeof g_pending_tmp) return;
-    std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
-    g_pending.store(true);
-  }
-  ~PendingTmp() { g_pending.store(false); }
-  PendingTmp(const PendingTmp&) = delete;
-  PendingTmp& operator=(const PendingTmp&) = delete;
-};
-
 void remove_quietly(const std::string& p) {
   std::error_code ec;
   fs::remove(p, ec);
@@ -309,6 +297,14 @@ void write_vtu(const std::string& path, const FrameData& frame) {
   }
   rename_or_throw(tmp, path, "write_vtu");
 }
+
+PendingTmp::PendingTmp(const std::string& tmp) {
+  if (tmp.size() >= sizeof g_pending_tmp) return;
+  std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
+  g_pending.store(true);
+}
+
+PendingTmp::~PendingTmp() { g_pending.store(false); }
 
 void remove_pending_tmp() noexcept {
   if (g_pending.load()) ::unlink(g_pending_tmp);

@@ -91,4 +91,15 @@ void atomic_write_text(const std::string& path, const std::string& content);
 // SIGINT), so that no .tmp survives. Async-signal-safe (one unlink).
 void remove_pending_tmp() noexcept;
 
+// Registers `tmp` as the temporary file being written, for
+// remove_pending_tmp(), for its lifetime (one at a time: outputs are
+// written by the thread that runs the step).
+class PendingTmp {
+ public:
+  explicit PendingTmp(const std::string& tmp);
+  ~PendingTmp();
+  PendingTmp(const PendingTmp&) = delete;
+  PendingTmp& operator=(const PendingTmp&) = delete;
+};
+
 }  // namespace impact

@@ -37,7 +37,8 @@ std::string_view final_name(std::string_view name) {
 
 bool is_top_output(std::string_view name) {
   const std::string_view n = final_name(name);
-  if (n == "history.csv" || n == "summary.json" || n == "history.png") return true;
+  if (n == "history.csv" || n == "summary.json" || n == "history.png" || n == "checkpoint.bin")
+    return true;
   return ends_with(n, ".pvd") && is_body_name(n.substr(0, n.size() - 4));
 }
 

@@ -25,7 +25,7 @@ class OutputFolderLock {
 };
 
 // Removes, in DIR, the regular files that a run of impact writes and only
-// those: history.csv, summary.json, history.png, NAME.pvd, and in
+// those: history.csv, summary.json, history.png, checkpoint.bin, NAME.pvd, and in
 // DIR/frames NAME_NNNNNN.vtu (six digits), each also with .tmp (NAME a body
 // name: letters, digits, '_', '-'). Anything else, symbolic links and
 // folders included, is left alone. Throws OutputError when one cannot be

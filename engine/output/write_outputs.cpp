@@ -115,16 +115,106 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
   start_ = last_progress_ = std::chrono::steady_clock::now();
 }
 
+OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet,
+                           const Counters& resume)
+    : dir_(dir), quiet_(quiet) {
+  lock_ = std::make_unique<OutputFolderLock>(dir);
+  history_path_ = (fs::path(dir) / "history.csv").string();
+  end_time_ = m.def.end_time;
+  interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
+  frames_total_ = m.def.output.frames;
+  for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f);
+  start_ = last_progress_ = std::chrono::steady_clock::now();
+  rows_ = resume.rows;
+  frames_written_ = resume.frames_written;
+  history_bytes_ = resume.history_bytes;
+  resumed_ = true;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "frames", ec);
+  const auto size = fs::file_size(history_path_, ec);
+  if (ec || size < history_bytes_)
+    throw OutputError(history_path_ + ": " +
+                          (ec ? "missing" : "has " + std::to_string(size) + " bytes") +
+                          ", the checkpoint needs the first " + std::to_string(history_bytes_) +
+                          " bytes that the interrupted run wrote");
+  // What the interrupted run wrote after its checkpoint goes: the continued
+  // run writes it again, the same.
+  fs::resize_file(history_path_, history_bytes_, ec);
+  if (ec) throw OutputError(history_path_ + ": cannot cut it back: " + ec.message());
+  for (const char* stale : {"summary.json", "history.png"}) {
+    fs::remove(fs::path(dir) / stale, ec);
+    if (ec) throw OutputError((fs::path(dir) / stale).string() + ": cannot remove: " + ec.message());
+  }
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    pvd_.emplace_back((fs::path(dir) / (m.bodies[b].name + ".pvd")).string());
+    for (const PvdEntry& e : resume.pvd[b]) pvd_[b].add(e.time, e.file, e.part);
+    for (int k = frames_written_; k < frames_total_; ++k) {
+      char idx[16];
+      std::snprintf(idx, sizeof idx, "%06d", k);
+      const fs::path f = fs::path(dir) / "frames" / (m.bodies[b].name + "_" + idx + ".vtu");
+      fs::remove(f, ec);
+      if (ec) throw OutputError(f.string() + ": cannot remove: " + ec.message());
+    }
+    if (m.bodies[b].node_count > 0) pvd_[b].write();
+  }
+}
+
+OutputWriter::Counters OutputWriter::counters() const {
+  Counters c{rows_, frames_written_, history_bytes_, {}};
+  for (const PvdCollection& p : pvd_) c.pvd.push_back(p.entries());
+  return c;
+}
+
+void OutputWriter::Counters::save(ByteSink& out) const {
+  out.tag("OUTPUT  ");
+  out.put<std::int64_t>(rows);
+  out.put<std::int32_t>(frames_written);
+  out.put<std::uint64_t>(history_bytes);
+  for (const auto& entries : pvd) {
+    out.put<std::uint64_t>(entries.size());
+    for (const PvdEntry& e : entries) {
+      out.put(e.time);
+      out.put<std::int32_t>(e.part);
+      out.put_string(e.file);
+    }
+  }
+}
+
+OutputWriter::Counters OutputWriter::Counters::load(ByteSource& in, std::size_t bodies) {
+  in.expect("OUTPUT  ");
+  Counters c;
+  c.rows = in.get<std::int64_t>();
+  c.frames_written = in.get<std::int32_t>();
+  c.history_bytes = in.get<std::uint64_t>();
+  c.pvd.resize(bodies);
+  for (auto& entries : c.pvd) {
+    const auto n = in.get<std::uint64_t>();
+    if (n > in.remaining()) in.fail("damaged: more frames than the file holds");
+    for (std::uint64_t k = 0; k < n; ++k) {
+      PvdEntry e;
+      e.time = in.get<double>();
+      e.part = in.get<std::int32_t>();
+      e.file = in.get_string();
+      entries.push_back(std::move(e));
+    }
+  }
+  return c;
+}
+
 void OutputWriter::open_history(const Model& m) {
-  history_.open(history_path_);
+  history_.open(history_path_, resumed_ ? std::ios::app : std::ios::trunc | std::ios::out);
   if (!history_)
     throw OutputError(history_path_ + ": cannot open for writing: " + std::strerror(errno));
+  if (resumed_) return;
   const auto cols = history_columns(m);
-  for (std::size_t k = 0; k < cols.size(); ++k) history_ << (k ? "," : "") << cols[k];
-  history_ << "\n";
+  std::string header;
+  for (std::size_t k = 0; k < cols.size(); ++k) header += (k ? "," : "") + cols[k];
+  header += "\n";
+  history_ << header;
   history_.flush();
   if (!history_)
     throw OutputError(history_path_ + ": cannot write the header: " + std::strerror(errno));
+  history_bytes_ = header.size();
 }
 
 void OutputWriter::write(const StepView& sim, bool final) {
@@ -132,16 +222,27 @@ void OutputWriter::write(const StepView& sim, bool final) {
   // A row is due at every multiple of the interval (the first step at or
   // past it), a frame at k T / (N - 1); both at t = 0 (N = 1: only the end).
   const double slack = 1e-9 * end_time_;
+  wrote_row_ = wrote_frame_ = false;
   if (final || t + slack >= rows_ * interval_) {
     history_row(sim);
     while (rows_ * interval_ <= t + slack) ++rows_;
+    wrote_row_ = true;
   }
   if (frames_total_ > 0) {
     const double next =
         frames_total_ == 1 ? end_time_ : end_time_ * frames_written_ / (frames_total_ - 1);
-    if (frames_written_ < frames_total_ && (final || t + slack >= next)) frame(sim);
+    if (frames_written_ < frames_total_ && (final || t + slack >= next)) {
+      frame(sim);
+      wrote_frame_ = true;
+    }
   }
   if (!quiet_) progress(sim);
+}
+
+void OutputWriter::write_last(const StepView& sim) {
+  if (!wrote_row_) history_row(sim);
+  if (!wrote_frame_ && frames_written_ < frames_total_) frame(sim);
+  wrote_row_ = wrote_frame_ = true;
 }
 
 void OutputWriter::history_row(const StepView& sim) {
@@ -223,6 +324,7 @@ void OutputWriter::history_row(const StepView& sim) {
   history_.write(row.data(), static_cast<std::streamsize>(row.size()));
   history_.flush();
   if (!history_) throw OutputError(history_path_ + ": cannot write a row: " + std::strerror(errno));
+  history_bytes_ += row.size();
 }
 
 void OutputWriter::frame(const StepView& sim) {

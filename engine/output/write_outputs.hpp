@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "model/checkpoint_io.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
 #include "output/frame_writer.hpp"
@@ -35,13 +36,38 @@ class OutputWriter {
   // Throws OutputError (nothing written) when the folder cannot be made or
   // is in use.
   OutputWriter(const Model& m, const std::string& dir, bool quiet);
-  // Creates history.csv with its header. Throws OutputError.
+
+  // What a checkpoint keeps of the writer (README "Restart"): the history
+  // rows and frames due so far, the length of history.csv and each body's
+  // .pvd entries.
+  struct Counters {
+    long rows = 0;
+    int frames_written = 0;
+    std::uint64_t history_bytes = 0;
+    std::vector<std::vector<PvdEntry>> pvd;  // per body
+    void save(ByteSink& out) const;
+    static Counters load(ByteSource& in, std::size_t bodies);
+  };
+  Counters counters() const;
+  // A run resumed from a checkpoint into DIR: takes the lock, keeps what the
+  // interrupted run wrote up to the checkpoint and removes what it wrote
+  // after (history.csv cut back to its length then, later frames,
+  // summary.json, history.png). Throws OutputError, also when history.csv
+  // is shorter than the checkpoint says (Simulation::resume checks first).
+  OutputWriter(const Model& m, const std::string& dir, bool quiet, const Counters& resume);
+
+  // Creates history.csv with its header (resumed: opens it to append).
+  // Throws OutputError.
   void open_history(const Model& m);
 
   // At t^n: a history row and/or a frame when one is due (always at t = 0 and
   // at the end), and the progress line. Every write is checked: a row, a
   // frame or a .pvd that cannot be written throws OutputError.
   void write(const StepView& sim, bool final);
+  // After write(sim, false) at an interrupted run's last step: the row and
+  // the frame at t^n that write() did not just write (a frame only while
+  // the run has frames left to write).
+  void write_last(const StepView& sim);
   void summary(const Model& m, const RunResult& r);
   void finish_progress();
 
@@ -61,6 +87,9 @@ class OutputWriter {
   double end_time_, interval_;
   long rows_ = 0;
   int frames_total_, frames_written_ = 0;
+  std::uint64_t history_bytes_ = 0;       // what history.csv holds so far
+  bool resumed_ = false;                  // opened by the resume constructor
+  bool wrote_row_ = false, wrote_frame_ = false;  // by the last write()
   unsigned fields_ = 0;
   std::string row_;  // the history row being written (keeps its capacity)  // output.fields, one
                      // bit each (write_outputs.cpp)

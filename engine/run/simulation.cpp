@@ -8,8 +8,6 @@
 #include <limits>
 #include <sstream>
 
-#include "output/write_outputs.hpp"
-
 namespace impact {
 namespace {
 
@@ -257,16 +255,50 @@ bool Simulation::step() {
   const int signal = options_.interrupt ? static_cast<int>(*options_.interrupt) : 0;
   // Outputs are written here, before the positions advance, so that every
   // output of a step is at the one time level t^n (positions, v^n, energies).
-  if (writer_) writer_->write(StepView{model_, times_, energies_}, final || signal != 0);
+  // Interrupted: the outputs due now, then the row and frame of t^n if they
+  // were not due (the checkpoint keeps the counters without those).
+  const StepView view{model_, times_, energies_};
+  std::unique_ptr<OutputWriter::Counters> stop_counters;
+  if (writer_ && signal != 0 && !final) {
+    writer_->write(view, false);
+    stop_counters = std::make_unique<OutputWriter::Counters>(writer_->counters());
+    writer_->write_last(view);
+  } else if (writer_) {
+    writer_->write(view, final);
+  }
   if (on_step) on_step(*this);
   lap(6);
   if (final || signal != 0) {
     finished_ = true;
     result_.steps = st.step;
     result_.final_time = st.t;
-    if (!final) interrupted(signal);
+    if (!final) {
+      interrupted(signal);
+      // The step is finished, so that a resumed run continues it exactly.
+      if (checkpointing()) {
+        advance();
+        save_checkpoint(*stop_counters);
+      }
+    }
     return false;
   }
+  advance();
+  result_.steps = st.step;
+  result_.final_time = st.t;
+  // A checkpoint after the first step that ends at or past each multiple of
+  // the interval (never after the last: the run is then complete).
+  if (checkpointing() &&
+      st.t >= (checkpoints_ + 1) * model_.def.output.checkpoint_interval * (1 - 1e-12)) {
+    while (st.t >= (checkpoints_ + 1) * model_.def.output.checkpoint_interval * (1 - 1e-12))
+      ++checkpoints_;
+    save_checkpoint(writer_->counters());
+  }
+  lap(7);
+  return true;
+}
+
+void Simulation::advance() {
+  StepTimes& st = times_;
   advance_positions(model_, st);
   for (Body& b : model_.bodies)
     if (b.type == BodyType::surface) b.surface.offset += st.dt_next * b.velocity;
@@ -274,10 +306,6 @@ bool Simulation::step() {
   st.t = remaining <= st.dt_next * (1 + 1e-9) ? model_.def.end_time : st.t + st.dt_next;
   st.dt_prev = st.dt_next;
   ++st.step;
-  result_.steps = st.step;
-  result_.final_time = st.t;
-  lap(7);
-  return true;
 }
 
 void Simulation::interrupted(int signal) {
@@ -302,7 +330,8 @@ RunResult Simulation::run() {
   };
   try {
     if (options_.write) {
-      writer_ = std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
+      writer_ = resume_ ? std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet, *resume_)
+                        : std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
       writer_->open_history(model_);
     }
     while (step()) {

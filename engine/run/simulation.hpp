@@ -13,6 +13,7 @@
 #include "contact/body_contact.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
+#include "output/write_outputs.hpp"
 #include "step/stages.hpp"
 
 namespace impact {
@@ -29,14 +30,19 @@ struct RunOptions {
   const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
-class OutputWriter;
-
 class Simulation {
  public:
   // Evaluates the forces at t = 0 and checks the time step settings; throws
   // SceneError (nothing written yet) when a fixed step is refused.
   explicit Simulation(Model model, RunOptions options = {});
   ~Simulation();
+
+  // Continues from DIR's checkpoint (README "Restart"): the state, the
+  // energies and the output counters of the step it was written after; the
+  // run then writes into DIR. Call before run(). Throws CheckpointError
+  // (nothing written) for a checkpoint of another model or another build,
+  // or a damaged one.
+  void resume(const std::string& dir);
 
   // Runs to end_time, writing outputs; never throws for an unstable run.
   RunResult run();
@@ -67,6 +73,12 @@ class Simulation {
   double choose_step() const;
   void interrupted(int signal);  // status interrupted, exit code 128 + signal
   bool check_stability(std::string& why);
+  // The end of a step: x^{n+1}, the surfaces' offsets, t^{n+1}.
+  void advance();
+  // Writes DIR/checkpoint.bin (checkpoint.cpp) with the writer's counters
+  // as they were after this step's regular outputs.
+  void save_checkpoint(const OutputWriter::Counters& counters);
+  bool checkpointing() const { return writer_ && model_.def.output.checkpoint_interval > 0; }
 
   Model model_;
   RunOptions options_;
@@ -85,6 +97,9 @@ class Simulation {
   bool forces_ready_ = false;
   bool finished_ = false;
   std::unique_ptr<OutputWriter> writer_;
+  long checkpoints_ = 0;  // written so far: the next is due at (checkpoints_ + 1) x interval
+  std::uint64_t fingerprint_ = 0;  // model_fingerprint(), once a checkpoint needs it
+  std::unique_ptr<OutputWriter::Counters> resume_;  // set by resume(), used by run()
 };
 
 }  // namespace impact

@@ -15,6 +15,8 @@ const Names kBodyQuantities{"bbox", "velocity", "position", "energy", "angular_v
 const Names kPairQuantities{"normal_force", "tangential_force"};
 // The most history rows a run may write (end_time / history_interval).
 constexpr double kMaxHistoryRows = 1e8;
+// The most checkpoints a run may write (end_time / checkpoint_interval).
+constexpr double kMaxCheckpoints = 1e5;
 
 }  // namespace
 
@@ -26,7 +28,7 @@ void SceneReader::read_output(const Map& root) {
   out.history_interval = s_.end_time / 200;
   const auto v = root.find("output");
   if (!v) return;
-  const Map m(*v, {"dir", "frames", "fields", "history_interval", "probes"});
+  const Map m(*v, {"dir", "frames", "fields", "history_interval", "checkpoint_interval", "probes"});
   out.dir_where = m.where_of("dir");
   if (auto x = m.find("dir")) {
     out.dir = x->text();
@@ -51,6 +53,16 @@ void SceneReader::read_output(const Map& root) {
       x->fail("gives " + number_text(rows) + " history rows over end_time " +
               number_text(s_.end_time) + " s, more than the limit of " +
               number_text(kMaxHistoryRows) + " rows: give a larger interval");
+  }
+  if (auto x = m.find("checkpoint_interval")) {
+    out.checkpoint_interval = x->positive();
+    // Each checkpoint writes the whole state (and fsyncs it): more than
+    // kMaxCheckpoints is a run that does little else.
+    const double count = s_.end_time / out.checkpoint_interval;
+    if (!(count <= kMaxCheckpoints))
+      x->fail("gives " + number_text(count) + " checkpoints over end_time " +
+              number_text(s_.end_time) + " s, more than the limit of " +
+              number_text(kMaxCheckpoints) + ": give a larger interval");
   }
   if (auto x = m.find("probes")) {
     for (const Value& item : x->items()) {

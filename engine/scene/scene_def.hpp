@@ -196,6 +196,7 @@ struct OutputDef {
   int frames = 20;
   std::vector<std::string> fields{"displacement", "velocity", "stress"};
   double history_interval = 0;  // 0 = end_time / 200 (load_scene() stores end_time / 200)
+  double checkpoint_interval = 0;  // simulated time between checkpoints; 0: none
   std::vector<ProbeDef> probes;
   SourceRef where = {};
   SourceRef dir_where = {};  // where `dir` was written (or would be: the default)

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <csignal>
 #include <functional>
+#include <map>
 #include <regex>
 #include <string>
 #include <thread>
@@ -548,6 +549,84 @@ TEST(CliSmall, CheckRefusesOut) {
               std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(dir.path() / "o"));
+  }
+}
+
+// ------------------------------------------------ restart: --resume
+
+// The outputs of a run folder but its wall times and the checkpoint.
+std::map<std::string, std::string> run_outputs(const fs::path& out) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const std::string rel = fs::relative(e.path(), out).string();
+    if (!e.is_regular_file() || rel == "checkpoint.bin" || rel == "summary.json") continue;
+    files[rel] = slurp(e.path());
+  }
+  std::string summary;
+  for (const std::string& line : split_lines(slurp(out / "summary.json")))
+    for (const char* kept : {"\"status\"", "\"steps\"", "\"final_time\"", "\"energy_error\"",
+                             "\"max_abs_energy_error\"", "\"dt_min\"", "\"dt_max\""})
+      if (line.find(kept) != std::string::npos) summary += line + "\n";
+  files["summary.json"] = summary;
+  return files;
+}
+
+// kBase in free flight for 0.2 s (about 2.5e5 steps) with a checkpoint
+// every 2 ms of simulated time.
+std::string resumable_scene(const TempDir& dir) {
+  std::string s = replaced(kBase, "end_time: 1.0e-6", "end_time: 0.2");
+  s = replaced(s, "cfl: 0.9", "cfl: 0.5");
+  s = replaced(s, "initial_velocity: [0, 0, -10.0]", "initial_velocity: [0, 0, 10.0]");
+  s = replaced(s, "  history_interval: 1.0e-7\n", "");
+  return write_base(dir, replaced(s, "  frames: 2\n", "  frames: 5\n  checkpoint_interval: 2.0e-3\n"));
+}
+
+// The binary killed by SIGTERM once its first checkpoint is on the disk,
+// then `impact run SCENE --resume DIR` on another thread count: exit 0, and
+// history.csv, frames, .pvd and summary.json (but wall times) bitwise those
+// of the run left alone. Whenever the signal lands (even after the run
+// ended), the continuation from the checkpoint must give the same files.
+TEST(CliResume, KilledRunContinuesBitwise) {
+  TempDir dir;
+  const std::string scene = resumable_scene(dir);
+  const fs::path whole = dir.path() / "whole", cut = dir.path() / "cut";
+  ASSERT_EQ(cli({"run", scene, "--out", whole.string(), "--quiet", "--threads", "2"}).code, 0);
+  const pid_t pid =
+      spawn_impact(dir, {"run", scene, "--out", cut.string(), "--quiet", "--threads", "1"});
+  for (int i = 0; i < 60000 && !fs::exists(cut / "checkpoint.bin"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(pid, SIGTERM);
+  const int first = exit_status(pid);
+  EXPECT_TRUE(first == 143 || first == 0) << first << slurp(dir.path() / "stderr.txt");
+  const Outcome r = cli({"run", scene, "--resume", cut.string(), "--quiet", "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(run_outputs(cut), run_outputs(whole));
+}
+
+// Another scene (an override), --out elsewhere, a folder without a
+// checkpoint: exit 2, the reason named, the folder untouched.
+TEST(CliResume, RefusedWithReason) {
+  TempDir dir;
+  const std::string scene = resumable_scene(dir);
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(cli({"run", scene, "--out", out.string(), "--quiet", "--set", "end_time=0.01"}).code, 0);
+  const std::string history = slurp(out / "history.csv");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{"run", scene, "--resume", out.string()}, "of another scene"},
+      {{"run", scene, "--resume", out.string(), "--set", "end_time=0.01", "--out",
+        (dir.path() / "elsewhere").string()},
+       "give no --out, or the same folder"},
+      {{"run", scene, "--resume", dir.path().string()}, "no checkpoint there"}};
+  for (const Case& c : cases) {
+    const Outcome o = cli(c.args);
+    EXPECT_EQ(o.code, 2) << o.err;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+    EXPECT_EQ(slurp(out / "history.csv"), history);
+    EXPECT_FALSE(fs::exists(dir.path() / "elsewhere"));
   }
 }
 

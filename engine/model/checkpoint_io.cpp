@@ -1,0 +1,172 @@
+#include "model/checkpoint_io.hpp"
+
+#include <fstream>
+#include <iterator>
+
+#include "model/model.hpp"
+
+namespace impact {
+
+template <>
+struct Bitwise<AnalyticSurface> : std::true_type {};  // Vec3s, doubles, an enum and a bool
+template <>
+struct Bitwise<Model::ContactMemory> : std::true_type {};  // a key and a Vec3
+
+namespace {
+
+// Every nodal array of NodalState, in one order for writing and reading.
+template <class State, class F>
+void for_each_nodal_array(State& s, F&& f) {
+  f(s.x, "x");
+  f(s.v, "v");
+  f(s.v_old, "v_old");
+  f(s.v_star, "v_star");
+  f(s.f_int, "f_int");
+  f(s.f_hg, "f_hg");
+  f(s.f_ext, "f_ext");
+  f(s.f_contact, "f_contact");
+  f(s.fc_normal, "fc_normal");
+  f(s.fc_tangent, "fc_tangent");
+  f(s.fc_surface_velocity, "fc_surface_velocity");
+  f(s.fc_normal_old, "fc_normal_old");
+  f(s.fc_tangent_old, "fc_tangent_old");
+  f(s.fc_surface_velocity_old, "fc_surface_velocity_old");
+  f(s.f_int_old, "f_int_old");
+  f(s.f_hg_old, "f_hg_old");
+  f(s.f_ext_old, "f_ext_old");
+}
+
+// The changing arrays of an element batch.
+template <class Batch, class F>
+void for_each_batch_array(Batch& b, F&& f) {
+  f(b.F, "F");
+  f(b.stress, "stress");
+  f(b.state, "material state");
+  f(b.wave_speed, "wave_speed");
+  f(b.hg_force, "hourglass forces");
+  f(b.dt_element, "element steps");
+}
+
+// The changing part of a free rigid body.
+struct RigidState {
+  Vec3 centre;
+  Mat3 rotation;
+  Vec3 velocity, momentum, omega, velocity_old, omega_old, contact_torque, contact_torque_old;
+};
+
+}  // namespace
+template <>
+struct Bitwise<RigidState> : std::true_type {};  // Vec3s and a Mat3
+namespace {
+
+class Fnv1a {
+ public:
+  void add(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h_ ^= p[i];
+      h_ *= 0x100000001b3ull;  // the 64-bit FNV prime
+    }
+  }
+  template <class T>
+  void add_vector(const std::vector<T>& v) {
+    const std::uint64_t n = v.size();
+    add(&n, sizeof n);
+    if (n > 0) add(v.data(), n * sizeof(T));
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;  // the 64-bit FNV offset basis
+};
+
+}  // namespace
+
+void save_model_state(const Model& m, ByteSink& out) {
+  out.tag("NODES   ");
+  for_each_nodal_array(m.state, [&](const auto& a, const char*) { out.put_vector(a); });
+  out.put_vector(m.info.constraint);
+  out.put_vector(m.info.prescribed);
+  out.tag("BATCHES ");
+  for (const ElementBatch& b : m.batches)
+    for_each_batch_array(b, [&](const auto& a, const char*) { out.put_vector(a); });
+  out.tag("BODIES  ");
+  for (const Body& b : m.bodies) {
+    out.put(b.surface);
+    out.put(b.velocity);
+  }
+  for (const ContactPair& p : m.contacts) {
+    out.put(p.normal_force);
+    out.put(p.tangential_force);
+    out.put(p.active);
+  }
+  out.tag("RIGID   ");
+  for (const RigidBody& r : m.rigid)
+    out.put(RigidState{r.centre, r.rotation, r.velocity, r.momentum, r.omega, r.velocity_old,
+                       r.omega_old, r.contact_torque, r.contact_torque_old});
+  out.tag("CONTACT ");
+  out.put_vector(m.contact_memory);
+  out.put(m.last_contact_dt);
+  out.put_vector(m.corner_f_int);
+  out.put_vector(m.corner_f_hg);
+}
+
+void load_model_state(Model& m, ByteSource& in) {
+  const std::size_t n = m.state.x.size();
+  in.expect("NODES   ");
+  for_each_nodal_array(m.state, [&](auto& a, const char* what) { in.get_vector(a, n, what); });
+  in.get_vector(m.info.constraint, n, "constraints");
+  in.get_vector(m.info.prescribed, n, "prescribed velocities");
+  in.expect("BATCHES ");
+  for (ElementBatch& b : m.batches)
+    for_each_batch_array(b, [&](auto& a, const char* what) { in.get_vector(a, a.size(), what); });
+  in.expect("BODIES  ");
+  for (Body& b : m.bodies) {
+    b.surface = in.get<AnalyticSurface>();
+    b.velocity = in.get<Vec3>();
+  }
+  for (ContactPair& p : m.contacts) {
+    p.normal_force = in.get<double>();
+    p.tangential_force = in.get<Vec3>();
+    p.active = in.get<int>();
+  }
+  in.expect("RIGID   ");
+  for (RigidBody& r : m.rigid) {
+    const auto s = in.get<RigidState>();
+    r.centre = s.centre;
+    r.rotation = s.rotation;
+    r.velocity = s.velocity;
+    r.momentum = s.momentum;
+    r.omega = s.omega;
+    r.velocity_old = s.velocity_old;
+    r.omega_old = s.omega_old;
+    r.contact_torque = s.contact_torque;
+    r.contact_torque_old = s.contact_torque_old;
+  }
+  in.expect("CONTACT ");
+  in.get_vector(m.contact_memory);
+  m.last_contact_dt = in.get<double>();
+  in.get_vector(m.corner_f_int, m.corner_f_int.size(), "corner forces");
+  in.get_vector(m.corner_f_hg, m.corner_f_hg.size(), "corner hourglass forces");
+}
+
+std::uint64_t model_fingerprint(const Model& m) {
+  Fnv1a h;
+  {
+    // The scene's text as it is now; an unreadable file hashes as empty
+    // (the model's own arrays below still tell most models apart).
+    std::ifstream f(m.def.file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    h.add_vector(std::vector<char>(text.begin(), text.end()));
+  }
+  for (const std::string& o : m.def.overrides) h.add_vector(std::vector<char>(o.begin(), o.end()));
+  h.add_vector(m.info.X);
+  h.add_vector(m.state.mass);
+  for (const ElementBatch& b : m.batches) {
+    h.add_vector(b.conn);
+    h.add_vector(b.volume0);
+  }
+  return h.value();
+}
+
+}  // namespace impact
