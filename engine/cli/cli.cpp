@@ -329,6 +329,10 @@ void describe(const Simulation& sim, std::ostream& out) {
   }
   out << "elements   " << m.element_count() << ", nodes " << m.state.size() << ", memory about "
       << fmt(bytes / 1048576.0, 3) << " MiB\n";
+  if (const double every = d.output.checkpoint_interval; every > 0)
+    out << "checkpoints every " << fmt(every) << " s of simulated time (" << std::floor(d.end_time / every)
+        << " in the run), each " << fmt(sim.checkpoint_bytes() / 1048576.0, 3)
+        << " MiB, the latest kept as checkpoint.bin\n";
 }
 
 // Runs the embedded plot script with Debian's python3 (the python3 on PATH

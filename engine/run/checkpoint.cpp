@@ -60,9 +60,37 @@ std::string scene_and_overrides(const SceneDef& d) {
 template <>
 struct Bitwise<RunState> : std::true_type {};  // plain structs of numbers
 
+namespace {
+
+
+// Counts what would be written (impact check's size of a checkpoint).
+class CountingSink : public ByteSink {
+ public:
+  void write(const void*, std::size_t bytes) override { bytes_ += bytes; }
+  std::uint64_t bytes() const { return bytes_; }
+
+ private:
+  std::uint64_t bytes_ = 0;
+};
+
+}  // namespace
+
 void Simulation::save_checkpoint(const OutputWriter::Counters& counters) {
   if (fingerprint_ == 0) fingerprint_ = model_fingerprint(model_);
   CheckpointFileSink out(checkpoint_path(writer_->dir()));
+  write_checkpoint(out, counters);
+  out.commit();
+}
+
+std::uint64_t Simulation::checkpoint_bytes() const {
+  CountingSink out;
+  OutputWriter::Counters counters;
+  counters.pvd.resize(model_.bodies.size());
+  write_checkpoint(out, counters);
+  return out.bytes();
+}
+
+void Simulation::write_checkpoint(ByteSink& out, const OutputWriter::Counters& counters) const {
   out.write(kMagic, 8);
   out.put(kFormat);
   out.put_string(IMPACT_BUILD_ID);
@@ -95,7 +123,6 @@ void Simulation::save_checkpoint(const OutputWriter::Counters& counters) {
   body_search_.save(out);
   counters.save(out);
   out.tag("END     ");
-  out.commit();
 }
 
 void Simulation::resume(const std::string& dir) {

@@ -285,15 +285,17 @@ bool Simulation::step() {
   advance();
   result_.steps = st.step;
   result_.final_time = st.t;
+  lap(7);
   // A checkpoint after the first step that ends at or past each multiple of
-  // the interval (never after the last: the run is then complete).
+  // the interval (never after the last: the run is then complete); its time
+  // is the outputs'.
   if (checkpointing() &&
       st.t >= (checkpoints_ + 1) * model_.def.output.checkpoint_interval * (1 - 1e-12)) {
     while (st.t >= (checkpoints_ + 1) * model_.def.output.checkpoint_interval * (1 - 1e-12))
       ++checkpoints_;
     save_checkpoint(writer_->counters());
+    lap(6);
   }
-  lap(7);
   return true;
 }
 

@@ -44,6 +44,9 @@ class Simulation {
   // or a damaged one.
   void resume(const std::string& dir);
 
+  // The size of a checkpoint of this model (impact check).
+  std::uint64_t checkpoint_bytes() const;
+
   // Runs to end_time, writing outputs; never throws for an unstable run.
   RunResult run();
 
@@ -78,6 +81,7 @@ class Simulation {
   // Writes DIR/checkpoint.bin (checkpoint.cpp) with the writer's counters
   // as they were after this step's regular outputs.
   void save_checkpoint(const OutputWriter::Counters& counters);
+  void write_checkpoint(ByteSink& out, const OutputWriter::Counters& counters) const;
   bool checkpointing() const { return writer_ && model_.def.output.checkpoint_interval > 0; }
 
   Model model_;
