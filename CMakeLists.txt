@@ -12,6 +12,7 @@ endif()
 option(IMPACT_WERROR "Treat warnings as errors (CI)" OFF)
 option(IMPACT_TESTS "Build the tests" ON)
 option(IMPACT_BENCH "Build the benchmarks" ON)
+option(IMPACT_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 # One warning set for all of our targets. -ffp-contract=off keeps the
 # arithmetic the same whatever the compiler fuses, part of bitwise determinism.
@@ -31,6 +32,10 @@ add_subdirectory(materials)
 add_subdirectory(broadphase)
 add_subdirectory(engine)
 add_subdirectory(demos)
+
+if(IMPACT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(IMPACT_TESTS)
   enable_testing()

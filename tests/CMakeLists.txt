@@ -31,6 +31,9 @@ endfunction()
 
 add_subdirectory(materials)
 add_subdirectory(engine)
+# Every input the fuzzers found, replayed (tests/fuzz/README.md).
+impact_add_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp impact_mesh)
+target_compile_definitions(test_fuzz_regressions PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(broadphase)
 # The sanitizer pass runs the unit tests only (ctest -LE verification), so
 # its preset does not build the verification tests (IMPACT_VERIFICATION OFF).

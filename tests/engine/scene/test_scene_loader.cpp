@@ -496,5 +496,26 @@ TEST(SceneError, MessageFormat) {
   EXPECT_STREQ(SceneError(SourceRef{"a.yaml", 0, "x", "x"}, "bad").what(), "--set x: bad");
 }
 
+// One YAML document, all of it read. The first case hung before the fix
+// (yaml-cpp 0.7's LoadAll looping on empty documents, allocating, at the
+// ',' it cannot take; found by tests/fuzz/fuzz_scene) and, read by
+// YAML::Load alone, would have dropped ", cells: [8, 80]" in silence.
+TEST_F(SceneLoader, CommaOutsideAFlowCollectionIsASyntaxError) {
+  const std::string path = write("    element: hex8\n  , cells: [8, 80]\n");
+  EXPECT_EQ(error_of_file(path),
+            path + ":2: YAML syntax error: unexpected text here (a ',' outside [ ] or { }?)");
+  EXPECT_EQ(error_of_file(write(",\n")),
+            (dir_ / "scene.yaml").string() +
+                ":1: YAML syntax error: unexpected text here (a ',' outside [ ] or { }?)");
+}
+
+TEST_F(SceneLoader, ASecondDocumentIsRefusedWhereItStarts) {
+  const std::string path = write("end_time: 1.0\n---\nend_time: 2.0\n");
+  EXPECT_EQ(error_of_file(path),
+            path + ":3: a scene file holds one YAML document; a second one starts here");
+  // An empty second document too (its marker ends the first).
+  EXPECT_NE(error_of(("end_time: 1.0\n---\n")).find("a second one starts here"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace impact::scene_test
