@@ -1,5 +1,9 @@
 // VTK unstructured grids: .vtu (XML) and .vtk (legacy), read with VTK's own
 // readers (mesh_readers.hpp).
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <vtkCellData.h>
 #include <vtkCellTypes.h>
 #include <vtkCommand.h>
@@ -89,6 +93,55 @@ std::optional<VtkCellMap> vtk_cell(int type) {
 // (and meshio's) physical tag, FEniCS / DOLFINx's.
 constexpr const char* kBlockArrays[] = {"block", "gmsh:physical", "CellEntityIds"};
 
+// The section lines of a legacy file, checked before VTK reads it: VTK
+// 9.1's legacy reader trusts them and crashes (a null write in
+// vtkDataReader::Read) on a CELLS section whose size is too small for its
+// cell count, or a section given twice (found by tests/fuzz/fuzz_vtk). Each
+// of POINTS, CELLS, CELL_TYPES, POINT_DATA, CELL_DATA at most once, their
+// counts whole numbers >= 0; before format 5, CELLS n size with size >= 2 n
+// (each cell lists its point count and at least one point); CELL_TYPES
+// counts the cells of CELLS (format 5: its offsets less one).
+template <class Fail>
+void check_legacy_sections(const std::string& path, const Fail& fail) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int major = 0;
+  long long cells = -1;
+  std::map<std::string, int> seen;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 1) {
+      const auto at = line.find("Version ");
+      if (at != std::string::npos) major = std::atoi(line.c_str() + at + 8);
+      continue;
+    }
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key != "POINTS" && key != "CELLS" && key != "CELL_TYPES" && key != "POINT_DATA" &&
+        key != "CELL_DATA")
+      continue;
+    const std::string at = "line " + std::to_string(n) + ": ";
+    if (seen.count(key))
+      fail(at + "a second " + key + " section (the first at line " + std::to_string(seen[key]) +
+           ")");
+    seen[key] = n;
+    long long a = -1, b = -1;
+    words >> a;
+    if (!words || a < 0) fail(at + key + ": expected a count >= 0");
+    if (key == "CELLS") {
+      words >> b;
+      if (!words || b < 0) fail(at + "CELLS: expected two counts >= 0");
+      if (major < 5 && b < 2 * a)
+        fail(at + "CELLS " + std::to_string(a) + " " + std::to_string(b) + ": a list of " +
+             std::to_string(b) + " numbers cannot hold " + std::to_string(a) + " cells");
+      cells = major < 5 ? a : std::max(0LL, a - 1);
+    }
+    if (key == "CELL_TYPES" && cells >= 0 && a != cells)
+      fail(at + "CELL_TYPES " + std::to_string(a) + " for the " + std::to_string(cells) +
+           " cells of CELLS");
+  }
+}
+
 }  // namespace
 
 MeshFile read_vtk(const std::string& path, bool legacy, const SourceRef& where) {
@@ -110,6 +163,7 @@ MeshFile read_vtk(const std::string& path, bool legacy, const SourceRef& where) 
     r->SetFileName(path.c_str());
     if (!r->IsFileUnstructuredGrid())
       fail("not a legacy VTK unstructured grid (DATASET UNSTRUCTURED_GRID)");
+    check_legacy_sections(path, fail);
     r->ReadAllScalarsOn();
     r->ReadAllFieldsOn();
     r->Update();
