@@ -1,7 +1,7 @@
 # mesh/: generators by family and readers by format (VTK stays inside the readers).
 add_library(impact_mesh STATIC
   mesh_generators.cpp generate_grid.cpp generate_ogrid.cpp generate_sphere.cpp
-  mesh_readers.cpp read_gmsh.cpp read_vtk.cpp vtk_sequential.cpp)
-set_source_files_properties(vtk_sequential.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+  mesh_readers.cpp read_gmsh.cpp read_vtk.cpp vtk_child.cpp)
+set_source_files_properties(vtk_child.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 target_link_libraries(impact_mesh PUBLIC impact_scene
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy impact_warnings)

@@ -30,8 +30,8 @@
 
 namespace impact::readers {
 
-// vtkSMPTools::SetBackend("Sequential"), from vtk_sequential.cpp (C++17).
-void use_sequential_vtk();
+// VTK's sequential SMP backend and a silent logger (vtk_child.cpp, C++17).
+void prepare_vtk_child();
 
 namespace {
 
@@ -151,16 +151,6 @@ void check_legacy_sections(const std::string& path, const Fail& fail) {
       fail(at + "CELL_TYPES " + std::to_string(a) + " for the " + std::to_string(cells) +
            " cells of CELLS");
   }
-}
-
-void limit_address_space(const std::string& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  const double ram = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGESIZE);
-  const double want = std::max(2.0 * (1 << 30), 256.0 * (ec ? 0 : size));
-  const double cap = ram > 0 ? std::min(want, ram) : want;
-  const rlimit r{static_cast<rlim_t>(cap), static_cast<rlim_t>(cap)};
-  ::setrlimit(RLIMIT_AS, &r);
 }
 
 // What VTK read, as plain arrays: VTK reads in a child process (below) and
@@ -354,18 +344,23 @@ bool unpack(const std::string& bytes, VtkGrid& g) {
 // block table of 13 GB in a 2 kB file that fuzz_vtu found), at least 2 GiB,
 // at most the machine's memory. Not under a sanitizer, whose shadow memory
 // reserves terabytes of address space.
-void limit_child_memory(const std::string& path) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  (void)path;
+constexpr bool kSanitized = true;
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-  (void)path;
+constexpr bool kSanitized = __has_feature(address_sanitizer) || __has_feature(thread_sanitizer);
 #else
-  limit_address_space(path);
+constexpr bool kSanitized = false;
 #endif
-#else
-  limit_address_space(path);
-#endif
+
+void limit_child_memory(const std::string& path) {
+  if (kSanitized) return;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const double ram = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGESIZE);
+  const double want = std::max(2.0 * (1 << 30), 256.0 * static_cast<double>(ec ? 0 : size));
+  const double cap = ram > 0 ? std::min(want, ram) : want;
+  const rlimit r{static_cast<rlim_t>(cap), static_cast<rlim_t>(cap)};
+  ::setrlimit(RLIMIT_AS, &r);
 }
 
 // VTK 9.1's readers crash (null writes) or allocate without bound on some
@@ -392,7 +387,7 @@ VtkGrid read_isolated(const std::string& path, bool legacy, std::string& why) {
     limit_child_memory(path);
     int code = 0;
     try {
-      use_sequential_vtk();
+      prepare_vtk_child();
       const std::string bytes = pack(read_with_vtk(path, legacy));
       for (std::size_t done = 0; done < bytes.size();) {
         const ssize_t n = ::write(fds[1], bytes.data() + done, bytes.size() - done);
@@ -426,7 +421,8 @@ VtkGrid read_isolated(const std::string& path, bool legacy, std::string& why) {
     why = "VTK crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
           "): a truncated or corrupt file";
   else if (!WIFEXITED(status) || WEXITSTATUS(status) == 4)
-    why = "VTK ran out of memory reading it: a corrupt file, or one larger than this machine";
+    why = "not enough memory to read it (VTK ran out of memory: it declares more than this "
+          "machine can hold, or is corrupt)";
   else if (WEXITSTATUS(status) != 0 || !unpack(bytes, g))
     why = "VTK's reader stopped before it was done: a truncated or corrupt file";
   return g;
