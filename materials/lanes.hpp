@@ -22,4 +22,16 @@ inline v4 ld(const double* p) {
 }
 inline void st(double* p, v4 v) { std::memcpy(p, &v, sizeof v); }
 
+// The AVX2 and default builds of a function, chosen at load time by an
+// ifunc resolver (GCC's target_clones). Not under ThreadSanitizer: the
+// resolver runs while the dynamic linker relocates, before the TSan runtime
+// is up, and its instrumented entry crashes the process there; the tsan
+// preset builds the default version alone (the same results: lanes are
+// bitwise the scalar code either way).
+#if defined(__SANITIZE_THREAD__)
+#define IMPACT_AVX2_CLONES
+#else
+#define IMPACT_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+
 }  // namespace impact::materials::detail

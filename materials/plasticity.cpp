@@ -338,7 +338,7 @@ struct HypoTrial {
   double t[6][4];
 };
 
-__attribute__((target_clones("avx2", "default"))) void hypoelastic_trial(HypoTrial& h,
+IMPACT_AVX2_CLONES void hypoelastic_trial(HypoTrial& h,
                                                                          double lambda,
                                                                          double mu) {
   using detail::ld;

@@ -69,7 +69,7 @@ inline void rotate(SymEigenLanes& m, m4 active) {
 // histories byte-identical to the scalar code's). Measured with perf on a
 // 97k-element elastic block, 1 thread: its samples halved (2,546 -> 1,291;
 // 19.7% -> 12.2% of the step).
-__attribute__((target_clones("avx2", "default"))) void sym_eigen(SymEigenLanes& m) {
+IMPACT_AVX2_CLONES void sym_eigen(SymEigenLanes& m) {
   const v4 d0 = ld(m.d[0]), d1 = ld(m.d[1]), d2 = ld(m.d[2]);
   const v4 norm2 = d0 * d0 + d1 * d1 + d2 * d2 +
                    2.0 * (ld(m.o[0]) * ld(m.o[0]) + ld(m.o[1]) * ld(m.o[1]) +

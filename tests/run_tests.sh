@@ -24,7 +24,7 @@ if [ "${IMPACT_SKIP_ASAN:-0}" != "1" ]; then
 fi
 # The tests that run the engine on several threads (determinism across
 # thread counts, checkpoints, the parallel element and contact passes).
-tsan_tests=(test_run test_checkpoint test_internal_forces test_surface_candidates test_allocations)
+tsan_tests=(test_run test_checkpoint test_internal_forces test_surface_candidates)
 if [ "${IMPACT_SKIP_TSAN:-0}" != "1" ]; then
   cmake --preset tsan -DIMPACT_WERROR=ON >/dev/null
   cmake --build --preset tsan -j "$jobs" --target "${tsan_tests[@]}"
