@@ -1,7 +1,5 @@
 #include "cli/cli.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <unistd.h>
@@ -16,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -25,6 +24,9 @@
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "setup/build_model.hpp"
+#include "study/load_study.hpp"
+#include "study/run_study.hpp"
+#include "study/spawn_process.hpp"
 
 namespace impact {
 namespace {
@@ -36,7 +38,7 @@ const char* kUsage =
     "  impact run SCENE.yaml [--out DIR] [--threads N] [--set KEY=VALUE ...] [--quiet] [--plot]\n"
     "             [--resume DIR]\n"
     "  impact check SCENE.yaml [--threads N] [--set KEY=VALUE ...]\n"
-    "  impact study STUDY.yaml [--out DIR]   (not implemented yet)\n"
+    "  impact study STUDY.yaml [--out DIR] [--threads N]\n"
     "  impact --help | impact run --help\n";
 
 const char* kExitStatus =
@@ -46,6 +48,14 @@ const char* kExitStatus =
     "130 / 143 interrupted by SIGINT / SIGTERM (the step's frame, history row and\n"
     "summary.json with status interrupted written, and a checkpoint where\n"
     "output.checkpoint_interval asks for them; a second signal exits at once)";
+
+const char* kStudyExitStatus =
+    "exit status: 0 every run ended (an unstable or failed run is a row of\n"
+    "study.csv with its status, not a failure of the study), 1 internal error,\n"
+    "2 bad study file (FILE:LINE: KEY, checked against the scene before any run;\n"
+    "nothing written), 4 an output of the study cannot be written or drawn,\n"
+    "130 / 143 interrupted by SIGINT / SIGTERM (the running runs are stopped\n"
+    "with their outputs, the rows so far written)";
 
 // A command line that cli_main refuses with exit status 2 and the usage.
 struct UsageError : std::invalid_argument {
@@ -113,7 +123,11 @@ Args parse(const std::vector<std::string>& argv) {
                          "materials, contacts, the stable step, the number of steps, memory, an\n"
                          "estimate of the wall time); runs nothing, writes nothing.");
   auto* study = app.add_subcommand(
-      "study", "A sweep over a scene: CSV of results and PNG charts (not implemented yet).");
+      "study",
+      "A sweep over a scene (SCENE.md \"Studies\"): every combination of vary as\n"
+      "one impact run into OUT/runs/NNN/, then OUT/study.csv, OUT/chart_K.png and\n"
+      "OUT/study.md; runs complete from an earlier study with the same scene\n"
+      "and overrides are skipped.");
 
   auto scene = [&](CLI::App* c, const char* name, const char* what) {
     c->add_option(name, a.scene, what)->type_name("")->required();
@@ -164,8 +178,11 @@ Args parse(const std::vector<std::string>& argv) {
   check->footer("exit status: 0 valid, 2 bad input or usage");
 
   scene(study, "STUDY", "the study file (YAML, SCENE.md \"Studies\")");
-  out(study, "write the study to DIR instead of out/<study name>");
-  study->footer("exit status: 2 (not implemented yet)");
+  out(study, "write the study to DIR instead of its out: (default\nout/<study name> beside the study file)");
+  threads(study,
+          "N worker threads in all (default: all cores), divided\n"
+          "between the study's parallel runs (at least 1 each)");
+  study->footer(kStudyExitStatus);
 
   for (CLI::App* c : {run, check, study}) c->allow_extras();
 
@@ -337,34 +354,20 @@ void describe(const Simulation& sim, std::ostream& out) {
 
 // Runs the embedded plot script with Debian's python3 (the python3 on PATH
 // may be another interpreter that cannot see python3-matplotlib), without a
-// shell: posix_spawn with the argument vector {python3, -c, SCRIPT, DIR}, so
-// that nothing in DIR (a scene's output.dir) is ever read as a command. The
-// script sees sys.argv == ["-c", DIR]. A plot that cannot be drawn is an
-// output that cannot be written: the message says why, cli_main returns 4.
+// shell: posix_spawn with the argument vector {python3, -c, SCRIPT, DIR}
+// (study/spawn_process.hpp), so that nothing in DIR (a scene's output.dir)
+// is ever read as a command. The script sees sys.argv == ["-c", DIR]. A plot
+// that cannot be drawn is an output that cannot be written: the message
+// says why, cli_main returns 4.
 bool plot_history(const std::string& dir, std::ostream& err) {
-  static const char* kPython = "/usr/bin/python3";
-  std::vector<std::string> args{kPython, "-c", kPlotScript, dir};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) {
-    err << "impact: --plot: cannot start " << kPython << ": " << std::strerror(rc) << "; " << dir
-        << "/history.png not written\n";
+  const ProcessExit e = run_process({kSystemPython, "-c", kPlotScript, dir});
+  if (e.ok()) return true;
+  if (!e.error.empty()) {
+    err << "impact: --plot: " << e.error << "; " << dir << "/history.png not written\n";
     return false;
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) {
-      err << "impact: --plot: lost the plot process: " << std::strerror(errno) << "\n";
-      return false;
-    }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-  err << "impact: --plot: " << kPython << " (the plot script, demos/plot_history.py) "
-      << (WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
-                            : "was killed by signal " + std::to_string(WTERMSIG(status)))
-      << "; " << dir << "/history.png not written (is python3-matplotlib installed?)\n";
+  err << "impact: --plot: " << kSystemPython << " (the plot script, demos/plot_history.py) "
+      << e.describe() << "; " << dir << "/history.png not written (is python3-matplotlib installed?)\n";
   return false;
 }
 
@@ -420,12 +423,36 @@ std::string output_folder_origin(const Args& a, const Simulation& sim) {
   return s;
 }
 
-// The command of a parsed command line (cli_main catches what escapes it).
-int run_command(const Args& a, std::ostream& out, std::ostream& err) {
-  if (a.command == "study") {
-    err << "impact: study is not implemented yet\n";
+// This process's executable: the study runs each run as a child process
+// of the same binary (study/run_study.hpp says why).
+std::string self_executable() {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find this program's path (/proc/self/exe): " + ec.message());
+  return p.string();
+}
+
+// `impact study`: the study file checked against its scene (exit 2, nothing
+// written), then its runs, study.csv, the charts and study.md.
+int study_command(const Args& a, std::ostream& err) {
+  StudyDef study;
+  try {
+    study = load_study(a.scene, a.out);
+  } catch (const SceneError& e) {
+    err << "impact: " << e.what() << "\n";
     return 2;
   }
+  StudyOptions options;
+  options.impact_binary = self_executable();
+  options.threads = a.threads > 0 ? a.threads : tbb::info::default_concurrency();
+  options.interrupt = &g_signal;
+  const StopSignals stop_signals;
+  return run_study(study, options, err).exit_code;
+}
+
+// The command of a parsed command line (cli_main catches what escapes it).
+int run_command(const Args& a, std::ostream& out, std::ostream& err) {
+  if (a.command == "study") return study_command(a, err);
   const int threads = a.threads > 0 ? a.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::unique_ptr<Simulation> sim;

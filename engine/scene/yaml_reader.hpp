@@ -1,7 +1,8 @@
 // Reading a YAML tree so that every error names the file, the line and the
 // dotted key ("FILE:LINE: KEY: what is wrong", SCENE.md), and applying the
-// --set overrides to the tree. Internal to impact_scene: yaml-cpp stays
-// behind scene_loader.hpp, nothing outside the library includes this.
+// --set overrides to the tree. Internal to impact_scene and to the study
+// file's reader (study/load_study.cpp, which reads another YAML file with
+// the same messages): yaml-cpp stays behind scene_loader.hpp otherwise.
 //
 // Lines: yaml-cpp marks are 0-based; everything here is 1-based. A map's
 // value is located at its key's line (an empty value is marked on the next

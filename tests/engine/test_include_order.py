@@ -21,7 +21,8 @@ DIRECT = {
     "step": ["elements", "contact"],
     "run": ["step", "output"],
     "setup": ["elements", "mesh", "model"],
-    "cli": ["run", "setup"],
+    "study": ["run", "setup"],
+    "cli": ["study", "run", "setup"],
 }
 
 
