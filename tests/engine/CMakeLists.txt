@@ -53,3 +53,13 @@ impact_add_test(test_reliability cli/test_reliability.cpp impact_engine)
 target_compile_definitions(test_reliability PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACT_BINARY="$<TARGET_FILE:impact>")
 add_dependencies(test_reliability impact)
+# study/: the measures on a hand-made history; bad study files through
+# cli_main (in process: refused before any run); a small study of the bar
+# through the impact binary (its runs are child processes of it).
+impact_add_test(test_measures study/test_measures.cpp impact_study)
+impact_add_test(test_load_study study/test_load_study.cpp impact_engine)
+target_compile_definitions(test_load_study PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impact_add_test(test_run_study study/test_run_study.cpp impact_engine)
+target_compile_definitions(test_run_study PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACT_BINARY="$<TARGET_FILE:impact>")
+add_dependencies(test_run_study impact)
