@@ -229,7 +229,7 @@ StudyResult run_study(const StudyDef& s, const StudyOptions& options, std::ostre
     rows[r.k] = std::move(row);
   };
 
-  while (next < to_run.size() || !running.empty()) {
+  while ((signal == 0 && next < to_run.size()) || !running.empty()) {
     if (signal == 0 && options.interrupt != nullptr && *options.interrupt != 0) {
       // Passed on once: the children lead their own process groups, so a
       // Ctrl-C at the terminal reached this process only.

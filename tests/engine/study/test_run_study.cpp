@@ -9,6 +9,8 @@
 // charts; a rerun skips the complete runs and reruns only a changed one.
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <thread>
 #include <chrono>
 #include <cmath>
 #include <regex>
@@ -299,6 +301,86 @@ TEST_F(BarStudy, RerunSkipsCompleteRuns) {
       << changed.err;
   EXPECT_NE(slurp(out() / "runs" / "002" / "summary.json"), summary2);
   EXPECT_EQ(read_csv(out() / "study.csv")[2][1], "0.8");
+}
+
+}  // namespace
+}  // namespace impact
+
+namespace impact {
+namespace {
+
+// A run that fails (a fixed step above the stable one: the scene loads, the
+// model refuses it when the run builds it, exit 2) is a row with status
+// failed and the child's message, not the end of the study: the other run
+// completes and the study exits 0. No charts: no python here.
+TEST(StudyRows, FailedRunIsARow) {
+  TempDir dir;
+  std::ofstream(dir.path() / "scene.yaml") << replaced(
+      replaced(kBase, "SCENE_OUT", (dir.path() / "scene_out").string()), "cfl: 0.9", "fixed: 1.0e-9");
+  const std::string file = (dir.path() / "fixed.yaml").string();
+  std::ofstream(file) << "scene: scene.yaml\nvary:\n  time_step.fixed: [1.0e-9, 1.0e-3]\n"
+                         "metrics:\n  ke: {column: kinetic, measure: end, reference: 1.0}\n";
+  const Outcome r = impact(dir, {"study", file, "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Table t = read_csv(dir.path() / "out" / "fixed" / "study.csv");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[1][2], "completed");
+  // 1e-6 s of 1e-9 s steps: 1000, give or take the last step's rounding.
+  EXPECT_NEAR(std::stod(t[1][3]), 1000, 1);
+  EXPECT_EQ(t[2][2], "failed");
+  // Nothing measured: the run columns and the metric are empty.
+  EXPECT_EQ(t[2], (std::vector<std::string>{"2", "1.0e-3", "failed", "", "", "", "", "", "", ""}));
+  EXPECT_NE(r.err.find("run 2 of 2 (runs/002, time_step.fixed=1.0e-3): failed in "), std::string::npos)
+      << r.err;
+  const std::string md = slurp(dir.path() / "out" / "fixed" / "study.md");
+  EXPECT_NE(md.find("impact run exited with status 2: impact: --set time_step.fixed: fixed step 0.001"),
+            std::string::npos)
+      << md;
+}
+
+// SIGTERM to the study: the running run is passed the signal once and ends
+// with its outputs (summary.json interrupted), the next one is not started,
+// study.csv has the row so far, exit 143 (128 + 15). The bar at end_time
+// 1 s would run for minutes.
+TEST(StudyRows, InterruptStopsTheRunsAndWritesTheRows) {
+  TempDir dir;
+  const std::string file = (dir.path() / "long.yaml").string();
+  std::ofstream(file) << "scene: " << IMPACT_SOURCE_DIR << "/demos/bar/bar.yaml\n"
+                      << "set: {end_time: 1.0, output.frames: 0}\nvary:\n  time_step.cfl: [0.5, 0.6]\n";
+  SpawnOptions o;
+  o.output_file = (dir.path() / "log.txt").string();
+  std::string error;
+  const pid_t pid = spawn_process({IMPACT_BINARY, "study", file, "--threads", "1"}, o, error);
+  ASSERT_GT(pid, 0) << error;
+  const fs::path run1 = dir.path() / "out" / "long" / "runs" / "001";
+  bool running = false;
+  for (int i = 0; i < 6000 && !running; ++i) {
+    running = split(slurp(run1 / "history.csv"), '\n').size() >= 3;
+    if (!running) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(running) << "the first run never wrote two history rows";
+  ::kill(pid, SIGTERM);
+  // At most 60 s (the run ends at its next step, the study then at once):
+  // a study that does not stop is killed and the test fails.
+  ProcessExit e;
+  bool ended = false;
+  for (int i = 0; i < 6000 && !ended; ++i) {
+    ended = poll_process(pid, e);
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    e = wait_process(pid);
+  }
+  ASSERT_TRUE(ended) << "the study did not stop within 60 s of SIGTERM";
+  EXPECT_TRUE(e.exited);
+  EXPECT_EQ(e.status, 143) << slurp(dir.path() / "log.txt");
+  EXPECT_NE(slurp(run1 / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(run1.parent_path() / "002")) << "a run started after the signal";
+  const Table t = read_csv(dir.path() / "out" / "long" / "study.csv");
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1][2], "interrupted");
+  EXPECT_NE(slurp(dir.path() / "log.txt").find("study interrupted (signal 15)"), std::string::npos);
 }
 
 }  // namespace
