@@ -257,6 +257,7 @@ bool write_study_report(const StudyDef& s, const std::vector<RunRow>& rows, std:
   std::error_code ec;
   for (std::size_t k = s.charts.size() + 1; fs::exists(out / ("chart_" + std::to_string(k) + ".png")); ++k)
     fs::remove(out / ("chart_" + std::to_string(k) + ".png"), ec);
+  if (s.charts.empty()) fs::remove(out / "charts.json", ec);  // an earlier version's
   if (!s.charts.empty()) {
     if (!write_file(out / "charts.json", charts_json(s), why)) return false;
     // The script sees sys.argv == ["-c", OUT] (demos/plot_study.py).
