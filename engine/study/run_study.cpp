@@ -126,12 +126,23 @@ bool complete_earlier(const StudyDef& s, std::size_t k, RunRow& row) {
   const auto identity = slurp(folder / "study_run.txt");
   if (!identity || *identity != run_identity(s, k)) return false;
   if (!read_summary(folder, row) || !is_final(row.status)) {
-    row = RunRow{k, row.folder};
+    const std::string kept = row.folder;  // forget what the summary filled in
+    row = RunRow{};
+    row.index = k;
+    row.folder = kept;
     return false;
   }
   read_metrics(s, folder, row);
   row.skipped = true;
   return true;
+}
+
+// The row of run k before anything is known of it.
+RunRow new_row(std::size_t k, const fs::path& out) {
+  RunRow row;
+  row.index = k;
+  row.folder = (out / "runs" / run_folder_name(k)).string();
+  return row;
 }
 
 struct Running {
@@ -184,7 +195,7 @@ StudyResult run_study(const StudyDef& s, const StudyOptions& options, std::ostre
   std::vector<std::size_t> to_run;
   std::size_t done = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    RunRow row{k, (out / "runs" / run_folder_name(k)).string()};
+    RunRow row = new_row(k, out);
     if (complete_earlier(s, k, row)) {
       ++done;
       progress << "run " << k + 1 << " of " << n << " (runs/" << run_folder_name(k) << ", "
@@ -203,7 +214,7 @@ StudyResult run_study(const StudyDef& s, const StudyOptions& options, std::ostre
   int signal = 0;
   auto finish = [&](const Running& r, const ProcessExit& exit) {
     const double wall = std::chrono::duration<double>(Clock::now() - r.start).count();
-    RunRow row{r.k, (out / "runs" / run_folder_name(r.k)).string()};
+    RunRow row = new_row(r.k, out);
     const fs::path folder(row.folder);
     if (!read_summary(folder, row)) {
       row.status = "failed";

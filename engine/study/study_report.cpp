@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <string_view>
 
 #include "plot_study_script.hpp"
 #include "study/spawn_process.hpp"
@@ -136,6 +137,15 @@ std::string charts_json(const StudyDef& s) {
   return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
+// Appends " TEXT |" (a cell of a Markdown row). Appending, not "a" + b:
+// GCC 12 warns (-Wrestrict, a false positive, GCC bug 105651) on some
+// inlined literal + std::string chains.
+void cell(std::string& line, std::string_view text) {
+  line += ' ';
+  line += text;
+  line += " |";
+}
+
 std::string study_md(const StudyDef& s, const std::vector<RunRow>& rows) {
   std::string md = "# Study " + s.name + "\n\n";
   md += "Scene `" + s.scene + "`, " + std::to_string(rows.size()) + " of " +
@@ -146,45 +156,51 @@ std::string study_md(const StudyDef& s, const std::vector<RunRow>& rows) {
   }
   md += ". Values: `study.csv`; each run's outputs: `runs/NNN/`.\n\n";
   std::string head = "| run |", rule = "|---|";
-  for (const ParameterDef& p : s.vary) head += " " + p.path + " |", rule += "---|";
-  head += " status | steps | wall (s) | us/element-cycle | energy error | max abs energy error |";
-  rule += "---|---|---|---|---|---|";
+  auto column = [&](std::string_view name) {
+    cell(head, name);
+    rule += "---|";
+  };
+  for (const ParameterDef& p : s.vary) column(p.path);
+  for (const char* c : {"status", "steps", "wall (s)", "us/element-cycle", "energy error",
+                        "max abs energy error"})
+    column(c);
   for (const MetricDef& m : s.metrics) {
-    head += " " + m.name + " |", rule += "---|";
-    if (m.reference) head += " " + m.name + ".error |", rule += "---|";
+    column(m.name);
+    if (m.reference) column(m.name + ".error");
   }
-  head += " diagnostic |", rule += "---|";
+  column("diagnostic");
   md += head + "\n" + rule + "\n";
   for (const RunRow& r : rows) {
-    std::string line = "| " + run_folder_name(r.index) + " |";
+    std::string line = "|";
+    cell(line, run_folder_name(r.index));
     const auto index = s.combination(r.index);
-    for (std::size_t i = 0; i < s.vary.size(); ++i) line += " " + s.vary[i].values[index[i]] + " |";
-    line += " " + r.status + (r.skipped ? " (earlier)" : "") + " | " + std::to_string(r.steps) +
-            " | " + short_number(r.wall_seconds) + " | " + short_number(r.us_per_element_cycle) +
-            " | " + short_number(r.energy_error) + " | " + short_number(r.max_abs_energy_error) + " |";
+    for (std::size_t i = 0; i < s.vary.size(); ++i) cell(line, s.vary[i].values[index[i]]);
+    cell(line, r.skipped ? r.status + " (earlier)" : r.status);
+    cell(line, std::to_string(r.steps));
+    for (double v : {r.wall_seconds, r.us_per_element_cycle, r.energy_error, r.max_abs_energy_error})
+      cell(line, short_number(v));
     for (std::size_t i = 0; i < s.metrics.size(); ++i) {
-      line += " " + short_number(r.metrics[i]) + " |";
-      if (s.metrics[i].reference)
-        line += " " +
-                short_number(std::abs(r.metrics[i] - *s.metrics[i].reference) /
-                             std::abs(*s.metrics[i].reference)) +
-                " |";
+      cell(line, short_number(r.metrics[i]));
+      if (const auto& ref = s.metrics[i].reference)
+        cell(line, short_number(std::abs(r.metrics[i] - *ref) / std::abs(*ref)));
     }
     std::string diag = r.diagnostic;
     for (char& c : diag)
       if (c == '|' || c == '\n') c = ' ';
-    line += " " + diag + " |";
-    md += line + "\n";
+    cell(line, diag);
+    md += line;
+    md += '\n';
   }
   if (!s.charts.empty()) md += "\n## Charts\n";
   for (std::size_t k = 0; k < s.charts.size(); ++k) {
     const ChartDef& c = s.charts[k];
-    md += "\n![chart " + std::to_string(k + 1) + ": " + c.y + " against " + c.x + "](chart_" +
-          std::to_string(k + 1) + ".png)\n\n" + (c.kind == "pareto" ? "Pareto chart: " : "") +
-          axis_label(s, c.y) + " against " + axis_label(s, c.x) +
-          (c.series.empty() ? "" : ", one series per " + c.series) +
-          (c.kind == "pareto" ? ", the non-dominated front joined" : "") +
-          "; runs that did not complete are crosses at the top of the axis.\n";
+    const std::string n = std::to_string(k + 1);
+    md += "\n![chart " + n + ": " + c.y + " against " + c.x + "](chart_" + n + ".png)\n\n";
+    if (c.kind == "pareto") md += "Pareto chart: ";
+    md += axis_label(s, c.y) + " against " + axis_label(s, c.x);
+    if (!c.series.empty()) md += ", one series per " + c.series;
+    if (c.kind == "pareto") md += ", the non-dominated front joined";
+    md += "; runs that did not complete are crosses at the top of the axis.\n";
   }
   return md;
 }
@@ -221,30 +237,33 @@ std::string axis_label(const StudyDef& s, const std::string& column) {
 
 std::string study_csv(const StudyDef& s, const std::vector<RunRow>& rows) {
   std::string t;
+  // Appended field by field (see cell() on GCC 12's -Wrestrict).
+  auto field = [&t](std::string_view text) {
+    t += ',';
+    t += text;
+  };
   const std::vector<std::string> header = study_columns(s);
-  for (std::size_t i = 0; i < header.size(); ++i) t += (i ? "," : "") + csv_field(header[i]);
-  t += "\n";
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (i) t += ',';
+    t += csv_field(header[i]);
+  }
+  t += '\n';
   for (const RunRow& r : rows) {
     t += std::to_string(r.index + 1);
     const auto index = s.combination(r.index);
-    for (std::size_t i = 0; i < s.vary.size(); ++i) t += "," + csv_field(s.vary[i].values[index[i]]);
-    t += "," + csv_field(r.status);
-    if (r.has_summary) {
-      t += "," + std::to_string(r.steps) + "," + csv_number(r.wall_seconds) + "," +
-           csv_number(r.us_per_element_cycle) + "," + csv_number(r.energy_error) + "," +
-           csv_number(r.max_abs_energy_error);
-    } else {
-      t += ",,,,,";  // a run without summary.json: nothing measured
-    }
+    for (std::size_t i = 0; i < s.vary.size(); ++i) field(csv_field(s.vary[i].values[index[i]]));
+    field(csv_field(r.status));
+    // A run without summary.json (failed): nothing measured, empty fields.
+    const auto number = [&r](double v) { return r.has_summary ? csv_number(v) : std::string(); };
+    field(r.has_summary ? std::to_string(r.steps) : std::string());
+    for (double v : {r.wall_seconds, r.us_per_element_cycle, r.energy_error, r.max_abs_energy_error})
+      field(number(v));
     for (std::size_t i = 0; i < s.metrics.size(); ++i) {
       const double v = r.metrics[i];
-      t += "," + (r.has_summary ? csv_number(v) : std::string());
-      if (s.metrics[i].reference) {
-        const double ref = *s.metrics[i].reference;
-        t += "," + (r.has_summary ? csv_number(std::abs(v - ref) / std::abs(ref)) : std::string());
-      }
+      field(number(v));
+      if (const auto& ref = s.metrics[i].reference) field(number(std::abs(v - *ref) / std::abs(*ref)));
     }
-    t += "\n";
+    t += '\n';
   }
   return t;
 }
