@@ -175,7 +175,7 @@ std::string study_md(const StudyDef& s, const std::vector<RunRow>& rows) {
     cell(line, run_folder_name(r.index));
     const auto index = s.combination(r.index);
     for (std::size_t i = 0; i < s.vary.size(); ++i) cell(line, s.vary[i].values[index[i]]);
-    cell(line, r.skipped ? r.status + " (earlier)" : r.status);
+    cell(line, r.status);
     cell(line, std::to_string(r.steps));
     for (double v : {r.wall_seconds, r.us_per_element_cycle, r.energy_error, r.max_abs_energy_error})
       cell(line, short_number(v));
