@@ -22,8 +22,6 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
 
 #include "scene/scene_reader.hpp"
 
@@ -203,62 +201,6 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
-// Records where a document's first node starts and whether it is null.
-class FirstNode : public YAML::EventHandler {
- public:
-  bool seen = false, null = false;
-  YAML::Mark mark;
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m, true); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m, false); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                const std::string&) override {
-    note(m, false);
-  }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    note(m, false);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
-    note(m, false);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void note(const YAML::Mark& m, bool is_null) {
-    if (seen) return;
-    seen = true;
-    null = is_null;
-    mark = m;
-  }
-};
-
-// A scene file is one YAML document, and all of it is read. Not with
-// YAML::LoadAll: yaml-cpp 0.7's parser stops at a token it cannot take (a
-// ',' outside [ ] or { }), YAML::Load returns the document before it with
-// the rest dropped, and LoadAll then loops forever, allocating, on empty
-// documents at that token (yaml-cpp issue #1040, fixed upstream by pull
-// request #1319, after Debian 12's 0.7; found by tests/fuzz/fuzz_scene). So
-// the parser is asked for at most two documents after the first: none is
-// one document; a stuck parser returns the same empty document again.
-void check_one_document(const std::string& path, const std::string& text) {
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  FirstNode first;
-  if (!parser.HandleNextDocument(first)) return;
-  FirstNode second;
-  if (!parser.HandleNextDocument(second)) return;
-  FirstNode third;
-  const bool stuck = second.null && parser.HandleNextDocument(third) && third.null &&
-                     third.mark.pos == second.mark.pos;
-  throw SceneError(SourceRef{path, second.mark.line + 1, ""},
-                   stuck ? "YAML syntax error: unexpected text here (a ',' outside [ ] or { }?)"
-                         : "a scene file holds one YAML document; a second one starts here");
-}
-
 }  // namespace
 
 SceneDef load_scene(const std::string& path, const std::vector<std::string>& overrides) {
@@ -266,7 +208,7 @@ SceneDef load_scene(const std::string& path, const std::vector<std::string>& ove
   YAML::Node root;
   try {
     root = YAML::Load(text);
-    check_one_document(path, text);
+    yaml::check_one_document(path, text, "scene");
   } catch (const YAML::Exception& e) {
     throw SceneError(SourceRef{path, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
   }

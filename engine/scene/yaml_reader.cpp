@@ -1,10 +1,14 @@
 #include "scene/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
@@ -79,7 +83,64 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(first, s.find_last_not_of(" \t") - first + 1));
 }
 
+// Records where a document's first node starts and whether it is null.
+class FirstNode : public YAML::EventHandler {
+ public:
+  bool seen = false, null = false;
+  YAML::Mark mark;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m, true); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m, false); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    note(m, false);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(m, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    note(m, false);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& m, bool is_null) {
+    if (seen) return;
+    seen = true;
+    null = is_null;
+    mark = m;
+  }
+};
+
 }  // namespace
+
+// A scene (or study) file is one YAML document, and all of it is read. Not
+// with YAML::LoadAll: yaml-cpp 0.7's parser stops at a token it cannot take (a
+// ',' outside [ ] or { }), YAML::Load returns the document before it with
+// the rest dropped, and LoadAll then loops forever, allocating, on empty
+// documents at that token (yaml-cpp issue #1040, fixed upstream by pull
+// request #1319, after Debian 12's 0.7; found by tests/fuzz/fuzz_scene). So
+// the parser is asked for at most two documents after the first: none is
+// one document; a stuck parser returns the same empty document again.
+void check_one_document(const std::string& path, const std::string& text, std::string_view noun) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  FirstNode first;
+  if (!parser.HandleNextDocument(first)) return;
+  FirstNode second;
+  if (!parser.HandleNextDocument(second)) return;
+  FirstNode third;
+  const bool stuck = second.null && parser.HandleNextDocument(third) && third.null &&
+                     third.mark.pos == second.mark.pos;
+  throw SceneError(SourceRef{path, second.mark.line + 1, ""},
+                   stuck ? std::string("YAML syntax error: unexpected text here (a ',' outside [ ] or { }?)")
+                         : "a " + std::string(noun) +
+                               " file holds one YAML document; a second one starts here");
+}
 
 std::string join(const Names& names) {
   std::string s;

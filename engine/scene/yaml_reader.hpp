@@ -31,6 +31,11 @@ std::string join(const std::vector<std::string>& names);
 // " (did you mean 'x'?)" when one of `known` is a plausible typo of `word`, else "".
 std::string did_you_mean(std::string_view word, const Names& known);
 
+// Throws SceneError ("FILE:LINE: ...") unless `text` (a `noun` file: scene,
+// study) is one YAML document, all of it read (yaml_reader.cpp says why not
+// YAML::LoadAll: yaml-cpp 0.7 loops on a ',' outside [ ] or { }).
+void check_one_document(const std::string& path, const std::string& text, std::string_view noun);
+
 // A subtree that a --set replaced or created: errors at or under `path` name
 // the override ("--set KEY: ..."), not a line of the file.
 struct SetOrigin {

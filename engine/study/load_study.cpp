@@ -235,11 +235,8 @@ StudyDef read_study(const std::string& path, const std::string& out_override) {
   const std::string text = read_file(path);
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw SceneError(SourceRef{path, documents[1].Mark().line + 1, ""},
-                       "a study file holds one YAML document; a second one starts here");
-    if (!documents.empty()) root = documents.front();
+    root = YAML::Load(text);
+    yaml::check_one_document(path, text, "study");
   } catch (const YAML::Exception& e) {
     throw SceneError(SourceRef{path, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
   }

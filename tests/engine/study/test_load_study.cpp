@@ -225,3 +225,29 @@ TEST(StudyBadInput, MissingStudyFileAndNoFile) {
 
 }  // namespace
 }  // namespace impact
+
+namespace impact {
+namespace {
+
+using namespace cli_test;
+
+// A ',' outside [ ] or { } stops yaml-cpp 0.7's parser: refused at its line
+// (scene/yaml_reader.hpp check_one_document; YAML::LoadAll looped forever
+// on it, as on a scene: tests/fuzz). A second document is refused too.
+TEST(StudyBadInput, StrayCommaAndSecondDocument) {
+  StudyFiles comma("scene: scene.yaml\n, vary: {}\n");
+  const Outcome r = cli({"study", comma.study});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(comma.study + ":2: YAML syntax error"), std::string::npos) << r.err;
+  StudyFiles two(kStudy + "---\nscene: scene.yaml\n");
+  const Outcome r2 = cli({"study", two.study});
+  EXPECT_EQ(r2.code, 2) << r2.err;
+  // At the second document's first key, the line after "---".
+  EXPECT_NE(r2.err.find(two.study + ":" + std::to_string(line_with(kStudy, "log_y") + 2) +
+                        ": a study file holds one YAML document; a second one starts here"),
+            std::string::npos)
+      << r2.err;
+}
+
+}  // namespace
+}  // namespace impact
