@@ -1,7 +1,8 @@
 // Reading a YAML tree so that every error names the file, the line and the
 // dotted key ("FILE:LINE: KEY: what is wrong", SCENE.md), and applying the
-// --set overrides to the tree. Internal to impact_scene: yaml-cpp stays
-// behind scene_loader.hpp, nothing outside the library includes this.
+// --set overrides to the tree. Internal to impact_scene and to the study
+// file's reader (study/load_study.cpp, which reads another YAML file with
+// the same messages): yaml-cpp stays behind scene_loader.hpp otherwise.
 //
 // Lines: yaml-cpp marks are 0-based; everything here is 1-based. A map's
 // value is located at its key's line (an empty value is marked on the next
@@ -29,6 +30,11 @@ std::string join(const std::vector<std::string>& names);
 
 // " (did you mean 'x'?)" when one of `known` is a plausible typo of `word`, else "".
 std::string did_you_mean(std::string_view word, const Names& known);
+
+// Throws SceneError ("FILE:LINE: ...") unless `text` (a `noun` file: scene,
+// study) is one YAML document, all of it read (yaml_reader.cpp says why not
+// YAML::LoadAll: yaml-cpp 0.7 loops on a ',' outside [ ] or { }).
+void check_one_document(const std::string& path, const std::string& text, std::string_view noun);
 
 // A subtree that a --set replaced or created: errors at or under `path` name
 // the override ("--set KEY: ..."), not a line of the file.
