@@ -70,7 +70,15 @@ Simulation::Simulation(Model model, RunOptions options)
     throw SceneError(
         ts.fixed_where.line > 0 ? ts.fixed_where : SourceRef{model_.def.file, 0, "time_step"},
         "no deformable body limits the step: give time_step.fixed");
-  if (!(check_.dt_min > 0)) throw SceneError(model_.def.file + ": no element gives a stable step");
+  // Not reached from a scene whose constants are in range (scene/ranges.hpp);
+  // named at the element's body all the same.
+  if (!(check_.dt_min > 0))
+    throw SceneError(
+        check_.dt_batch >= 0
+            ? model_.def.bodies[model_.bodies[model_.batches[check_.dt_batch].body].def_index].where
+            : SourceRef{model_.def.file, 0, "bodies"},
+        where_element(model_, check_.dt_batch, check_.dt_element) + " gives a stable step of " +
+            fmt(check_.dt_min) + " s: its size or its material's constants are out of range");
   if (ts.fixed && *ts.fixed > stable_step() && !ts.allow_unstable) {
     throw SceneError(ts.fixed_where, "fixed step " + fmt(*ts.fixed) +
                                          " s exceeds the stable step " + fmt(stable_step()) +

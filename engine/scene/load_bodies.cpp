@@ -96,9 +96,9 @@ void SceneReader::read_deformable(BodyDef& b, const Value& v) {
                         (el == "tri3" && g == "disc" ? "; import a tri3 mesh with mesh.file" : ""));
   }
   read_hourglass(b, m);
-  if (auto x = m.find("translate")) b.translate = vector(*x);
+  if (auto x = m.find("translate")) b.translate = position(*x);
   if (auto x = m.find("initial_velocity")) {
-    b.initial_velocity = vector(*x);
+    b.initial_velocity = bounded_vector(*x, ranges::kSpeed);
     // A uniform radial velocity would move a ring sideways, which is not axisymmetric.
     if (s_.dimension == Dimension::axisymmetric && b.initial_velocity.x() != 0)
       x->fail("in an axisymmetric scene a body moves along the axis only: [0, vy]");
@@ -150,8 +150,8 @@ void SceneReader::read_rigid(BodyDef& b, const Value& v) {
     if (auto e = m.find("element")) b.element = e->choice("element for a rigid body", {"hex8"});
     read_mesh(b, m.get("mesh"));
   }
-  if (auto x = m.find("translate")) b.translate = vector(*x);
-  if (auto x = m.find("initial_velocity")) b.initial_velocity = vector(*x);
+  if (auto x = m.find("translate")) b.translate = position(*x);
+  if (auto x = m.find("initial_velocity")) b.initial_velocity = bounded_vector(*x, ranges::kSpeed);
   if (auto x = m.find("initial_angular_velocity")) read_angular_velocity(b, *x);
   b.motion.where = m.where_of("motion");
   b.motion.kind = MotionDef::Kind::free;
@@ -163,7 +163,7 @@ void SceneReader::read_rigid(BodyDef& b, const Value& v) {
   } else {
     const Map moving(*motion, {"velocity"}, "for a rigid body's motion");
     b.motion.kind = MotionDef::Kind::velocity;
-    b.motion.velocity = vector(moving.get("velocity"));
+    b.motion.velocity = bounded_vector(moving.get("velocity"), ranges::kSpeed);
   }
   if (b.motion.kind != MotionDef::Kind::free &&
       (b.initial_velocity.squaredNorm() > 0 || b.initial_angular_velocity.squaredNorm() > 0))
@@ -207,16 +207,14 @@ void SceneReader::read_mesh(BodyDef& b, const Value& v) {
     const Value size = m.get("size");
     mesh.size = vector(size);
     const std::size_t n = planar() ? 2 : 3;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!(mesh.size[static_cast<int>(i)] > 0))
-        size.items()[i].fail("must be > 0, got " + size.items()[i].scalar());
+    for (std::size_t i = 0; i < n; ++i) size.items()[i].in(ranges::kLength);
     const Value cells = m.get("cells");
     if (!cells.is_list() || cells.items().size() != n)
       cells.fail(std::string("expected ") + (n == 3 ? "[nx, ny, nz]" : "[nx, ny]") + ", got " +
                  cells.shown());
     for (std::size_t i = 0; i < n; ++i) mesh.cells[i] = cells.items()[i].integer(1);
     if (n == 2) mesh.cells[2] = 1;
-    if (auto o = m.find("origin")) mesh.origin = vector(*o);
+    if (auto o = m.find("origin")) mesh.origin = position(*o);
     return;
   }
 
@@ -228,7 +226,7 @@ void SceneReader::read_mesh(BodyDef& b, const Value& v) {
               : sphere ? Names{"generate", "radius", "cells", "origin"}
                        : Names{"generate", "radius", "cells", "origin", "half"},
               context);
-  mesh.radius = m.get("radius").positive();
+  mesh.radius = m.get("radius").in(ranges::kLength);
   const Value cells_value = m.get("cells");
   if (!cells_value.is_map())
     cells_value.fail(std::string("expected ") +
@@ -237,13 +235,13 @@ void SceneReader::read_mesh(BodyDef& b, const Value& v) {
   const Map cells(cells_value, cylinder ? Names{"radial", "axial"} : Names{"radial"}, context);
   mesh.radial = cells.get("radial").integer(1);
   if (cylinder) {
-    mesh.length = m.get("length").positive();
+    mesh.length = m.get("length").in(ranges::kLength);
     mesh.axial = cells.get("axial").integer(1);
     if (auto a = m.find("axis")) mesh.axis = a->choice("axis", {"x", "y", "z"})[0] - 'x';
   } else if (auto h = m.find("half")) {
     mesh.half = h->boolean();
   }
-  if (auto o = m.find("origin")) mesh.origin = vector(*o);
+  if (auto o = m.find("origin")) mesh.origin = position(*o);
 }
 
 // mesh.file: resolved against the scene file's folder and checked to exist
@@ -298,7 +296,7 @@ void SceneReader::read_hourglass(BodyDef& b, const Map& body) {
               : model == "stiffness" ? HourglassDef::Model::stiffness
                                      : HourglassDef::Model::none;
   }
-  if (auto x = m.find("coefficient")) h.coefficient = x->non_negative();
+  if (auto x = m.find("coefficient")) h.coefficient = x->in(ranges::kHourglass);
   // Only the one-point hex8 and quad4 have hourglass modes. For the others an
   // hourglass model would be silently ignored: refused, except model: none.
   if (b.element != "hex8" && b.element != "quad4" && h.model != HourglassDef::Model::none) {
@@ -313,7 +311,7 @@ void SceneReader::read_hourglass(BodyDef& b, const Map& body) {
 // Axisymmetric: none (a swirl about the axis has no degree of freedom here).
 void SceneReader::read_angular_velocity(BodyDef& b, const Value& v) {
   if (s_.dimension == Dimension::three_d) {
-    b.initial_angular_velocity = vector(v);
+    b.initial_angular_velocity = bounded_vector(v, ranges::kAngularSpeed);
     return;
   }
   const std::size_t n = v.is_list() ? v.items().size() : 0;
@@ -324,6 +322,9 @@ void SceneReader::read_angular_velocity(BodyDef& b, const Value& v) {
     v.fail("not available in an axisymmetric scene (no swirl about the axis)");
   if (omega.x() != 0 || omega.y() != 0)
     v.fail("in a plane_strain scene a body turns about z only: [0, 0, wz]");
+  if (!(omega.norm() <= ranges::kAngularSpeed.hi))
+    v.fail("magnitude must be in " + ranges::kAngularSpeed.text() + ", got " +
+           number_text(omega.norm()));
   b.initial_angular_velocity = omega;
 }
 

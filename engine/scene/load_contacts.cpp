@@ -29,17 +29,18 @@ ContactDef SceneReader::read_contact(const Value& v) {
       if (x->items().size() != 2) x->fail("expected mu or [mu1, mu2], got " + x->shown());
       if (planar())
         x->fail("orthotropic friction [mu1, mu2] needs a 3d scene (a 2D contact has one tangent)");
-      c.mu1 = x->items()[0].non_negative();
-      c.mu2 = x->items()[1].non_negative();
+      c.mu1 = x->items()[0].in(ranges::kFriction);
+      c.mu2 = x->items()[1].in(ranges::kFriction);
       c.orthotropic = true;
     } else {
-      c.mu1 = c.mu2 = x->non_negative();
+      c.mu1 = c.mu2 = x->in(ranges::kFriction);
     }
   }
   // Read whatever the method or friction: a study that varies those with
   // --set must not have to delete these keys.
   if (auto x = m.find("friction_direction")) c.friction_direction = unit_vector(*x);
-  if (auto x = m.find("penalty")) c.penalty_scale = Map(*x, {"scale"}).get("scale").positive();
+  if (auto x = m.find("penalty"))
+    c.penalty_scale = Map(*x, {"scale"}).get("scale").in(ranges::kPenaltyScale);
   return c;
 }
 
@@ -101,7 +102,7 @@ BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
   }
   if (velocity) {
     bc.has_velocity = true;
-    bc.velocity = vector(*velocity);
+    bc.velocity = bounded_vector(*velocity, ranges::kSpeed);
   }
   return bc;
 }

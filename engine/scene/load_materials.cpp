@@ -37,9 +37,9 @@ EosDef read_eos(const Value& v) {
   EosDef e;
   e.where = v.where();
   e.model = m.get("model").choice("eos model", {"mie_gruneisen"});
-  e.c0 = m.get("c0").positive();
-  e.s = m.get("s").non_negative();
-  e.gamma0 = m.get("gamma0").non_negative();
+  e.c0 = m.get("c0").in(ranges::kSoundSpeed);
+  e.s = m.get("s").in(ranges::kHugoniotSlope);
+  e.gamma0 = m.get("gamma0").in(ranges::kGruneisen);
   return e;
 }
 
@@ -60,17 +60,28 @@ std::string models_with_key(std::string_view key, std::string_view model) {
 // density, young, poisson (elastic, linear_elastic, neo_hookean, j2_plasticity,
 // johnson_cook).
 void read_elastic_constants(MaterialDef& mat, const Map& m) {
-  mat.density = m.get("density").positive();
-  mat.young = m.get("young").positive();
+  mat.density = m.get("density").in(ranges::kDensity);
+  mat.young = m.get("young").in(ranges::kModulus);
   const Value nu = m.get("poisson");
   mat.poisson = nu.number();
   // nu = 0.5 is incompressible: no finite wave speed for an explicit step.
   if (!(mat.poisson > -1 && mat.poisson < 0.5)) nu.fail("must be in (-1, 0.5), got " + nu.scalar());
 }
 
-// The ranges are those of the constructors in materials/ (plasticity.hpp,
+// The ranges include those of the constructors in materials/ (plasticity.hpp,
 // rubber.hpp, material.hpp), so that a bad value is refused here with its
-// line rather than later by the engine.
+// line rather than later by the engine, and are physical (ranges.hpp).
+
+// A flow stress (yield, A): a modulus in range, and at most young: above it
+// the yield strain would pass 1, which no solid reaches (the theoretical
+// strength of a crystal is about young / 10).
+double read_flow_stress(const MaterialDef& mat, const Value& v) {
+  const double s = v.in(ranges::kModulus);
+  if (s > mat.young)
+    v.fail("must be at most young (" + number_text(mat.young) +
+           " Pa; a yield strain above 1 is not a solid's), got " + v.scalar());
+  return s;
+}
 
 }  // namespace
 
@@ -102,46 +113,47 @@ void SceneReader::read_materials(const Value& v) {
     const Map m(entry.value, keys, "for model: " + mat.model);
 
     if (mat.model == "rigid") {
-      mat.density = m.get("density").positive();
+      mat.density = m.get("density").in(ranges::kDensity);
     } else if (mat.model == "elastic" || mat.model == "linear_elastic" ||
                mat.model == "neo_hookean") {
       // neo_hookean: mu, lambda of E and nu.
       read_elastic_constants(mat, m);
     } else if (mat.model == "j2_plasticity") {
       read_elastic_constants(mat, m);
-      mat.yield = m.get("yield").positive();
-      if (auto x = m.find("hardening")) mat.hardening = x->non_negative();
+      mat.yield = read_flow_stress(mat, m.get("yield"));
+      if (auto x = m.find("hardening")) mat.hardening = x->in(ranges::kModulusOrZero);
     } else if (mat.model == "johnson_cook") {
       read_elastic_constants(mat, m);
-      mat.A = m.get("A").positive();
-      mat.B = m.get("B").non_negative();
-      mat.n = m.get("n").positive();
-      mat.C = m.get("C").non_negative();
-      mat.m = m.get("m").positive();
-      if (auto x = m.find("reference_strain_rate")) mat.reference_strain_rate = x->positive();
-      if (auto x = m.find("room_temperature")) mat.room_temperature = x->non_negative();
+      mat.A = read_flow_stress(mat, m.get("A"));
+      mat.B = m.get("B").in(ranges::kModulusOrZero);
+      mat.n = m.get("n").in(ranges::kExponent);
+      mat.C = m.get("C").in(ranges::kRateSensitivity);
+      mat.m = m.get("m").in(ranges::kExponent);
+      if (auto x = m.find("reference_strain_rate"))
+        mat.reference_strain_rate = x->in(ranges::kStrainRate);
+      if (auto x = m.find("room_temperature")) mat.room_temperature = x->in(ranges::kTemperature);
       const Value melt = m.get("melt_temperature");
-      mat.melt_temperature = melt.number();
+      mat.melt_temperature = melt.in(ranges::kTemperature);
       if (!(mat.melt_temperature > mat.room_temperature))
         melt.fail("must be above room_temperature (" + number_text(mat.room_temperature) +
                   (m.has("room_temperature") ? "" : ", the default") + "), got " + melt.scalar());
-      mat.specific_heat = m.get("specific_heat").positive();
+      mat.specific_heat = m.get("specific_heat").in(ranges::kSpecificHeat);
       if (auto x = m.find("taylor_quinney")) {
         mat.taylor_quinney = x->number();
         if (!(mat.taylor_quinney >= 0 && mat.taylor_quinney <= 1))
           x->fail("must be in [0, 1], got " + x->scalar());
       }
     } else if (mat.model == "mooney_rivlin") {
-      mat.density = m.get("density").positive();
-      mat.c10 = m.get("c10").non_negative();
+      mat.density = m.get("density").in(ranges::kDensity);
+      mat.c10 = m.get("c10").in(ranges::kModulusOrZero);
       const Value c01 = m.get("c01");
-      mat.c01 = c01.non_negative();
+      mat.c01 = c01.in(ranges::kModulusOrZero);
       if (!(mat.c10 + mat.c01 > 0))
         c01.fail("c10 + c01 must be > 0 (the shear modulus is 2 (c10 + c01)), got c10 = " +
                  number_text(mat.c10) + " and c01 = " + c01.scalar());
-      mat.bulk = m.get("bulk").positive();
+      mat.bulk = m.get("bulk").in(ranges::kModulus);
     } else {  // ogden
-      mat.density = m.get("density").positive();
+      mat.density = m.get("density").in(ranges::kDensity);
       const Value mu = m.get("mu");
       mat.mu = mu.numbers(1, 3);
       const std::size_t n = mat.mu.size();
@@ -152,13 +164,15 @@ void SceneReader::read_materials(const Value& v) {
       mat.alpha = alpha.numbers(n, n);
       for (std::size_t k = 0; k < n; ++k) {
         if (mat.alpha[k] == 0) alpha.items()[k].fail("must not be 0");
+        alpha.items()[k].in(ranges::kOgdenAlpha);
+        mu.items()[k].in(ranges::kOgdenMu);
         if (!(mat.mu[k] * mat.alpha[k] > 0))
           mu.items()[k].fail(
               "mu * alpha must be > 0 for each term (Ogden's stability condition; leave out a "
               "term with mu = 0), got mu = " +
               mu.items()[k].scalar() + " and alpha = " + alpha.items()[k].scalar());
       }
-      mat.bulk = m.get("bulk").positive();
+      mat.bulk = m.get("bulk").in(ranges::kModulus);
     }
     if (auto x = m.find("eos")) mat.eos = read_eos(*x);
     // formulation (j2_plasticity, johnson_cook; README.md, contract

@@ -26,7 +26,7 @@ void SceneReader::read_surface(BodyDef& b, const Value& v) {
   }
   const Map moving(*motion, {"velocity"}, "for a surface's motion");
   b.motion.kind = MotionDef::Kind::velocity;
-  b.motion.velocity = vector(moving.get("velocity"));
+  b.motion.velocity = bounded_vector(moving.get("velocity"), ranges::kSpeed);
 }
 
 // One of the four shapes (conventions: analytic_surface.hpp). In 2D scenes
@@ -54,7 +54,7 @@ void SceneReader::read_shape(ShapeDef& shape, const Map::Entry& entry) {
 
   if (shape.kind == "plane") {
     const Map plane(v, {"point", "normal"}, "for a plane");
-    shape.point = vector(plane.get("point"));
+    shape.point = position(plane.get("point"));
     shape.normal = unit_vector(plane.get("normal"));
     return;
   }
@@ -65,9 +65,9 @@ void SceneReader::read_shape(ShapeDef& shape, const Map::Entry& entry) {
           "a sphere is not available in a plane_strain scene (a circle in plane strain is a "
           "cylinder along z: use cylinder: {point: [x, y], radius: R})");
     const Map sphere(v, {"center", "radius", "inside"}, "for a sphere");
-    shape.radius = sphere.get("radius").positive();
+    shape.radius = sphere.get("radius").in(ranges::kLength);
     const Value center = sphere.get("center");
-    shape.center = vector(center);
+    shape.center = position(center);
     if (axisymmetric) {
       if (!on_axis(shape.center.x(), shape.radius))
         center.fail("in an axisymmetric scene a sphere is centred on the axis (x = 0), got x = " +
@@ -80,9 +80,9 @@ void SceneReader::read_shape(ShapeDef& shape, const Map::Entry& entry) {
 
   if (shape.kind == "cylinder") {
     const Map cylinder(v, {"point", "axis", "radius", "inside"}, "for a cylinder");
-    shape.radius = cylinder.get("radius").positive();
+    shape.radius = cylinder.get("radius").in(ranges::kLength);
     const Value point = cylinder.get("point");
-    shape.point = vector(point);
+    shape.point = position(point);
     shape.axis = read_axis(cylinder);
     if (axisymmetric) {
       const double x = shape.point.x();
@@ -102,7 +102,7 @@ void SceneReader::read_shape(ShapeDef& shape, const Map::Entry& entry) {
   // parabolic_cylinder
   const Map para(v, {"point", "axis", "normal", "curvature"}, "for a parabolic_cylinder");
   const Value point = para.get("point");
-  shape.point = vector(point);
+  shape.point = position(point);
   shape.axis = read_axis(para);
   const Value normal = para.get("normal");
   const Vec3 n = unit_vector(normal);
@@ -113,7 +113,7 @@ void SceneReader::read_shape(ShapeDef& shape, const Map::Entry& entry) {
     normal.fail("must be perpendicular to axis (normal . axis = " + number_text(along) +
                 " after normalising both)");
   shape.normal = (n - along * shape.axis).normalized();
-  shape.curvature = para.get("curvature").positive();
+  shape.curvature = para.get("curvature").in(ranges::kCurvature);
   if (axisymmetric) {
     if (!on_axis(shape.point.x(), 1 / shape.curvature))
       point.fail(

@@ -48,13 +48,13 @@ void SceneReader::read(const Value& root_value) {
   if (auto v = root.find("thickness")) {
     if (s_.dimension != Dimension::plane_strain)
       v->fail("only for dimension: plane_strain (this scene is " + dimension_name() + ")");
-    s_.thickness = v->positive();
+    s_.thickness = v->in(ranges::kLength);
   }
   s_.end_time = root.get("end_time").positive();
   read_time_step(root);
   read_bulk_viscosity(root);
   if (auto v = root.find("gravity")) {
-    s_.gravity = vector(*v);
+    s_.gravity = bounded_vector(*v, ranges::kGravity);
     if (s_.dimension == Dimension::axisymmetric && s_.gravity.x() != 0)
       v->fail("in an axisymmetric scene gravity is along the axis: [0, gy]");
   }
@@ -94,6 +94,24 @@ Vec3 SceneReader::vector(const Value& v) const {
     v.items()[2].fail("must be 0 in a " + dimension_name() +
                       " scene (z is out of the plane), got " + v.items()[2].scalar());
   return {x[0], x[1], n == 3 ? x[2] : 0.0};
+}
+
+Vec3 SceneReader::position(const Value& v) const {
+  const Vec3 x = vector(v);
+  for (int i = 0; i < (planar() ? 2 : 3); ++i)
+    if (!ranges::kCoordinate.contains(x[i]))
+      v.items()[static_cast<std::size_t>(i)].fail("must be in " + ranges::kCoordinate.text() +
+                                                  ", got " +
+                                                  v.items()[static_cast<std::size_t>(i)].scalar());
+  return x;
+}
+
+Vec3 SceneReader::bounded_vector(const Value& v, const ranges::Range& range) const {
+  const Vec3 x = vector(v);
+  // The norm of finite components can still overflow (1e300 each): inf fails too.
+  if (!(x.stableNorm() <= range.hi))
+    v.fail("magnitude must be in " + range.text() + ", got " + number_text(x.stableNorm()));
+  return x;
 }
 
 Vec3 SceneReader::unit_vector(const Value& v) const {
@@ -182,8 +200,8 @@ void SceneReader::read_bulk_viscosity(const Map& root) {
   const auto v = root.find("bulk_viscosity");
   if (!v) return;
   const Map m(*v, {"linear", "quadratic"});
-  if (auto x = m.find("linear")) q.linear = x->non_negative();
-  if (auto x = m.find("quadratic")) q.quadratic = x->non_negative();
+  if (auto x = m.find("linear")) q.linear = x->in(ranges::kBulkLinear);
+  if (auto x = m.find("quadratic")) q.quadratic = x->in(ranges::kBulkQuadratic);
 }
 
 }  // namespace scene_reader

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "scene/ranges.hpp"
 #include "scene/scene_def.hpp"
 #include "scene/yaml_reader.hpp"
 
@@ -52,6 +53,10 @@ class SceneReader {
   std::string dimension_name() const;
   Vec3 vector(const Value& v) const;
   Vec3 unit_vector(const Value& v) const;
+  // A point: vector() with each coordinate in ranges::kCoordinate.
+  Vec3 position(const Value& v) const;
+  // vector() whose magnitude is at most range.hi (a velocity, gravity).
+  Vec3 bounded_vector(const Value& v, const ranges::Range& range) const;
   Vec3 axis_direction(const Value& v) const;
   Vec3 box_corner(const Value& v) const;
   const BodyDef& body_named(const Value& v) const;

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
@@ -102,6 +103,13 @@ std::string did_you_mean(std::string_view word, const Names& known) {
   }
   if (best.empty() || 3 * best_distance > word.size()) return "";
   return " (did you mean '" + std::string(best) + "'?)";
+}
+
+std::string Range::text() const {
+  std::ostringstream s;
+  s << (lo_open ? "(" : "[") << lo << ", " << hi << "]" << (*unit ? " " : "") << unit;
+  if (*what) s << " (" << what << ")";
+  return s.str();
 }
 
 // ---------------------------------------------------------------- overrides
@@ -247,6 +255,12 @@ double Value::positive() const {
 double Value::non_negative() const {
   const double v = number();
   if (!(v >= 0)) fail("must be >= 0, got " + scalar());
+  return v;
+}
+
+double Value::in(const Range& range) const {
+  const double v = number();
+  if (!range.contains(v)) fail("must be in " + range.text() + ", got " + scalar());
   return v;
 }
 

@@ -30,6 +30,19 @@ std::string join(const std::vector<std::string>& names);
 // " (did you mean 'x'?)" when one of `known` is a plausible typo of `word`, else "".
 std::string did_you_mean(std::string_view word, const Names& known);
 
+// The accepted range of a physical quantity (scene/ranges.hpp): [lo, hi],
+// or (lo, hi] when lo_open; `unit` and `what` (why these bounds) go into the
+// message of a value outside it.
+struct Range {
+  double lo, hi;
+  const char* unit;
+  const char* what;
+  bool lo_open = false;
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+  // "[0.001, 1e+08] kg/m^3 (WHAT)"
+  std::string text() const;
+};
+
 // A subtree that a --set replaced or created: errors at or under `path` name
 // the override ("--set KEY: ..."), not a line of the file.
 struct SetOrigin {
@@ -88,6 +101,8 @@ class Value {
   double number() const;     // finite
   double positive() const;   // > 0
   double non_negative() const;
+  // A number in `range`; outside it "must be in [lo, hi] UNIT (WHAT), got X".
+  double in(const Range& range) const;
   int integer(int min) const;  // a whole number >= min
   bool boolean() const;        // true | false
   // One of `known`; one of `later` is "not implemented yet". `noun` names

@@ -52,3 +52,8 @@ impact_add_test(test_reliability cli/test_reliability.cpp impact_engine)
 target_compile_definitions(test_reliability PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACT_BINARY="$<TARGET_FILE:impact>")
 add_dependencies(test_reliability impact)
+impact_add_test(test_ranges scene/test_ranges.cpp impact_scene)
+impact_add_test(test_input_checks cli/test_input_checks.cpp impact_engine)
+target_compile_definitions(test_input_checks PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACT_BINARY="$<TARGET_FILE:impact>")
+add_dependencies(test_input_checks impact)

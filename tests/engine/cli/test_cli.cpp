@@ -95,7 +95,10 @@ TEST(CliBadInput, EosBadValueAndUnknownKey) {
     const std::string scene = replaced(plastic, "    poisson: 0.3\n", "    poisson: 0.3\n" + eos);
     run_bad(b, scene);
     EXPECT_BAD_INPUT(b, located(b, line_with(scene, "eos:"), "materials.al.eos.c0"));
-    EXPECT_NE(b.r.err.find("must be > 0, got -5350"), std::string::npos) << b.r.err;
+    EXPECT_NE(
+        b.r.err.find("must be in (0, 100000] m/s (the fastest, diamond's, is 12 km/s), got -5350"),
+        std::string::npos)
+        << b.r.err;
   }
   {
     BadRun b;

@@ -82,11 +82,11 @@ TEST_F(SceneLoader, LinearElasticReadsTheKeysOfElastic) {
   EXPECT_ERROR(error_of(nu), at(line_with(nu, "poisson")) + "materials.steel.poisson: ",
                "must be in (-1, 0.5), got 0.5");
   const std::string rho = with_material(replaced(kLinear, "density: 2800", "density: 0"));
-  EXPECT_ERROR(error_of(rho),
-               at(line_with(rho, "density")) + "materials.steel.density: ", "must be > 0, got 0");
+  EXPECT_ERROR(error_of(rho), at(line_with(rho, "density")) + "materials.steel.density: ",
+               "must be in [0.001, 1e+08] kg/m^3 (from below any gas to 1e8), got 0");
   const std::string young = with_material(replaced(kLinear, "young: 48.0e9", "young: -1"));
-  EXPECT_ERROR(error_of(young),
-               at(line_with(young, "young")) + "materials.steel.young: ", "must be > 0, got -1");
+  EXPECT_ERROR(error_of(young), at(line_with(young, "young")) + "materials.steel.young: ",
+               "must be in [1, 1e+13] Pa (from 1 Pa to ten times diamond's modulus), got -1");
   const std::string no_young = with_material(replaced(kLinear, "    young: 48.0e9\n", ""));
   EXPECT_ERROR(error_of(no_young), at(line_with(no_young, "steel:")) + "materials.steel.young: ",
                "missing required key for model: linear_elastic");
@@ -124,11 +124,11 @@ TEST_F(SceneLoader, J2PlasticityReadsItsKeys) {
 
 TEST_F(SceneLoader, J2PlasticityRefusesOutOfRangeValues) {
   const std::string yield0 = with_material(replaced(kJ2, "yield: 400.0e6", "yield: 0"));
-  EXPECT_ERROR(error_of(yield0),
-               at(line_with(yield0, "yield")) + "materials.steel.yield: ", "must be > 0, got 0");
+  EXPECT_ERROR(error_of(yield0), at(line_with(yield0, "yield")) + "materials.steel.yield: ",
+               "must be in [1, 1e+13] Pa (from 1 Pa to ten times diamond's modulus), got 0");
   const std::string soft = with_material(replaced(kJ2, "hardening: 100.0e6", "hardening: -1"));
   EXPECT_ERROR(error_of(soft), at(line_with(soft, "hardening")) + "materials.steel.hardening: ",
-               "must be >= 0, got -1");
+               "must be in [0, 1e+13] Pa (from 0 to ten times diamond's modulus), got -1");
   const std::string nu = with_material(replaced(kJ2, "poisson: 0.35", "poisson: 0.5"));
   EXPECT_ERROR(error_of(nu), at(line_with(nu, "poisson")) + "materials.steel.poisson: ",
                "must be in (-1, 0.5), got 0.5");
@@ -181,22 +181,28 @@ TEST_F(SceneLoader, JohnsonCookRefusesOutOfRangeValues) {
     std::string from, to, key, gist;
   };
   const std::vector<Case> cases{
-      {"A: 792.0e6", "A: 0", "A", "must be > 0, got 0"},
-      {"B: 510.0e6", "B: -1", "B", "must be >= 0, got -1"},
-      {"n: 0.26", "n: 0", "n", "must be > 0, got 0"},
-      {"C: 0.014", "C: -0.1", "C", "must be >= 0, got -0.1"},
-      {"m: 1.03", "m: -1", "m", "must be > 0, got -1"},
+      {"A: 792.0e6", "A: 0", "A",
+       "must be in [1, 1e+13] Pa (from 1 Pa to ten times diamond's modulus), got 0"},
+      {"B: 510.0e6", "B: -1", "B",
+       "must be in [0, 1e+13] Pa (from 0 to ten times diamond's modulus), got -1"},
+      {"n: 0.26", "n: 0", "n", "must be in (0, 10] (exponents of real fits are 0.1 to 1.5), got 0"},
+      {"C: 0.014", "C: -0.1", "C", "must be in [0, 1] (fits give 0.001 to 0.1), got -0.1"},
+      {"m: 1.03", "m: -1", "m",
+       "must be in (0, 10] (exponents of real fits are 0.1 to 1.5), got -1"},
       {"reference_strain_rate: 2.0", "reference_strain_rate: 0", "reference_strain_rate",
-       "must be > 0, got 0"},
-      {"room_temperature: 300", "room_temperature: -1", "room_temperature", "must be >= 0, got -1"},
+       "must be in [1e-12, 1e+12] 1/s (from creep to shock rates), got 0"},
+      {"room_temperature: 300", "room_temperature: -1", "room_temperature",
+       "must be in [0, 10000] K (from 0 K to above any melting point), got -1"},
       {"melt_temperature: 1793", "melt_temperature: 300", "melt_temperature",
        "must be above room_temperature (300), got 300"},
-      {"specific_heat: 477", "specific_heat: 0", "specific_heat", "must be > 0, got 0"},
+      {"specific_heat: 477", "specific_heat: 0", "specific_heat",
+       "must be in [1, 1e+06] J/(kg K) (real ones are 100 to 14300), got 0"},
       {"taylor_quinney: 0.85", "taylor_quinney: 1.5", "taylor_quinney",
        "must be in [0, 1], got 1.5"},
       {"taylor_quinney: 0.85", "taylor_quinney: -0.1", "taylor_quinney",
        "must be in [0, 1], got -0.1"},
-      {"young: 200.0e9", "young: -1", "young", "must be > 0, got -1"},
+      {"young: 200.0e9", "young: -1", "young",
+       "must be in [1, 1e+13] Pa (from 1 Pa to ten times diamond's modulus), got -1"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.to);
@@ -243,10 +249,13 @@ TEST_F(SceneLoader, EosRefusesBadValuesUnknownKeysAndOtherModels) {
     std::string from, to, key, gist;
   };
   const std::vector<Case> cases{
-      {"c0: 3940", "c0: 0", "c0", "must be > 0, got 0"},
-      {"c0: 3940", "c0: -3940", "c0", "must be > 0, got -3940"},
-      {"s: 1.49", "s: -1", "s", "must be >= 0, got -1"},
-      {"gamma0: 2.0", "gamma0: -2", "gamma0", "must be >= 0, got -2"},
+      {"c0: 3940", "c0: 0", "c0",
+       "must be in (0, 100000] m/s (the fastest, diamond's, is 12 km/s), got 0"},
+      {"c0: 3940", "c0: -3940", "c0",
+       "must be in (0, 100000] m/s (the fastest, diamond's, is 12 km/s), got -3940"},
+      {"s: 1.49", "s: -1", "s", "must be in [0, 10] (tabulated slopes are 0.5 to 3), got -1"},
+      {"gamma0: 2.0", "gamma0: -2", "gamma0",
+       "must be in [0, 10] (tabulated values are 0.5 to 3), got -2"},
       {"gamma0: 2.0", "gamma0: abc", "gamma0", "expected a number"},
       {"gamma0: 2.0", "gama0: 2.0", "gama0", "unknown key for eos (did you mean 'gamma0'?)"},
       {"model: mie_gruneisen", "model: gruneisen", "model", "unknown eos model 'gruneisen'"},
@@ -289,18 +298,18 @@ TEST_F(SceneLoader, MooneyRivlinReadsItsKeysAndRanges) {
   EXPECT_DOUBLE_EQ(nh.c01, 0);
 
   const std::string neg = with_material(replaced(kMooneyRivlin, "c10: 0.3e6", "c10: -1"));
-  EXPECT_ERROR(error_of(neg),
-               at(line_with(neg, "c10")) + "materials.steel.c10: ", "must be >= 0, got -1");
+  EXPECT_ERROR(error_of(neg), at(line_with(neg, "c10")) + "materials.steel.c10: ",
+               "must be in [0, 1e+13] Pa (from 0 to ten times diamond's modulus), got -1");
   const std::string neg01 = with_material(replaced(kMooneyRivlin, "c01: 0.1e6", "c01: -1"));
-  EXPECT_ERROR(error_of(neg01),
-               at(line_with(neg01, "c01")) + "materials.steel.c01: ", "must be >= 0, got -1");
+  EXPECT_ERROR(error_of(neg01), at(line_with(neg01, "c01")) + "materials.steel.c01: ",
+               "must be in [0, 1e+13] Pa (from 0 to ten times diamond's modulus), got -1");
   const std::string zero = with_material(
       replaced(replaced(kMooneyRivlin, "c10: 0.3e6", "c10: 0"), "c01: 0.1e6", "c01: 0"));
   EXPECT_ERROR(error_of(zero),
                at(line_with(zero, "c01")) + "materials.steel.c01: ", "c10 + c01 must be > 0");
   const std::string bulk = with_material(replaced(kMooneyRivlin, "bulk: 1.0e9", "bulk: 0"));
-  EXPECT_ERROR(error_of(bulk),
-               at(line_with(bulk, "bulk")) + "materials.steel.bulk: ", "must be > 0, got 0");
+  EXPECT_ERROR(error_of(bulk), at(line_with(bulk, "bulk")) + "materials.steel.bulk: ",
+               "must be in [1, 1e+13] Pa (from 1 Pa to ten times diamond's modulus), got 0");
   const std::string no_c01 = with_material(replaced(kMooneyRivlin, "    c01: 0.1e6\n", ""));
   EXPECT_ERROR(error_of(no_c01), at(line_with(no_c01, "steel:")) + "materials.steel.c01: ",
                "missing required key for model: mooney_rivlin");
@@ -339,8 +348,8 @@ TEST_F(SceneLoader, OgdenReadsItsKeysAndRanges) {
   EXPECT_ERROR(error_of(unstable), at(line_with(unstable, "mu:")) + "materials.steel.mu.2: ",
                "mu * alpha must be > 0 for each term");
   const std::string bulk = with_material(replaced(kOgden, "bulk: 2.0e9", "bulk: -2"));
-  EXPECT_ERROR(error_of(bulk),
-               at(line_with(bulk, "bulk")) + "materials.steel.bulk: ", "must be > 0, got -2");
+  EXPECT_ERROR(error_of(bulk), at(line_with(bulk, "bulk")) + "materials.steel.bulk: ",
+               "must be in [1, 1e+13] Pa (from 1 Pa to ten times diamond's modulus), got -2");
   const std::string text = with_material(replaced(kOgden, "[1.3, 5.0, -2.0]", "[1.3, five, -2.0]"));
   EXPECT_ERROR(error_of(text), at(line_with(text, "alpha")) + "materials.steel.alpha.1: ",
                "expected a number, got 'five'");

@@ -118,8 +118,10 @@ TEST_F(SceneLoader, AnalyticShapeValuesAreChecked) {
                  gist);
   };
   // sphere
-  check("radius: 0.5}", "radius: 0}", "bodies.1.shape.sphere.radius", "must be > 0, got 0");
-  check("radius: 2\n", "radius: -2\n", "bodies.2.shape.sphere.radius", "must be > 0, got -2");
+  check("radius: 0.5}", "radius: 0}", "bodies.1.shape.sphere.radius",
+        "must be in [1e-09, 1e+06] m (from 1 nm to 1000 km), got 0");
+  check("radius: 2\n", "radius: -2\n", "bodies.2.shape.sphere.radius",
+        "must be in [1e-09, 1e+06] m (from 1 nm to 1000 km), got -2");
   check("center: [1, 2, 3]", "center: [1, 2]", "bodies.1.shape.sphere.center",
         "expected [x, y, z]");
   check("        inside: true\n", "        inside: maybe\n", "bodies.2.shape.sphere.inside",
@@ -136,7 +138,7 @@ TEST_F(SceneLoader, AnalyticShapeValuesAreChecked) {
   check("axis: [0, 0, 2]", "axis: [0, 2]", "bodies.3.shape.cylinder.axis",
         "expected x | y | z or [ax, ay, az]");
   check("radius: 0.25}", "radius: -0.25}", "bodies.3.shape.cylinder.radius",
-        "must be > 0, got -0.25");
+        "must be in [1e-09, 1e+06] m (from 1 nm to 1000 km), got -0.25");
   check("axis: [0, 0, 2], radius", "radius", "bodies.3.shape.cylinder.axis",
         "missing required key for a cylinder", "{cylinder: {point: [0, 0, 1], radius");
   // parabolic cylinder
@@ -147,9 +149,9 @@ TEST_F(SceneLoader, AnalyticShapeValuesAreChecked) {
   check("normal: [0, 3, 0]", "normal: [0, 0, 0]", "bodies.5.shape.parabolic_cylinder.normal",
         "must not be zero");
   check("curvature: 2.0", "curvature: 0", "bodies.5.shape.parabolic_cylinder.curvature",
-        "must be > 0, got 0");
+        "must be in [1e-06, 1e+09] 1/m (a radius of curvature from 1 nm to 1000 km), got 0");
   check("curvature: 2.0", "curvature: -2.0", "bodies.5.shape.parabolic_cylinder.curvature",
-        "must be > 0, got -2.0");
+        "must be in [1e-06, 1e+09] 1/m (a radius of curvature from 1 nm to 1000 km), got -2.0");
   check("curvature: 2.0", "curvature: 2.0\n        inside: true",
         "bodies.5.shape.parabolic_cylinder.inside", "unknown key for a parabolic_cylinder",
         "true\n    motion");
@@ -163,7 +165,8 @@ TEST_F(SceneLoader, AnalyticShapeValuesAreChecked) {
                "missing required key for a parabolic_cylinder");
   // An override names itself.
   EXPECT_EQ(error_of(kShapes, {"bodies.3.shape.cylinder.radius=-1"}),
-            "--set bodies.3.shape.cylinder.radius: must be > 0, got -1");
+            "--set bodies.3.shape.cylinder.radius: must be in [1e-09, 1e+06] m (from 1 nm to 1000 "
+            "km), got -1");
   // Two shapes at once.
   const std::string two = replaced(kShapes, "{sphere: {center: [1, 2, 3], radius: 0.5}}",
                                    "{sphere: {center: [1, 2, 3], radius: 0.5}, plane: {}}");

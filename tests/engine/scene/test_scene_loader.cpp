@@ -447,9 +447,9 @@ contacts:
                "a rigid ball is solid");
   // A radius is a length.
   const std::string flat = replaced(ball, "radius: 0.01}}", "radius: 0}}");
-  EXPECT_ERROR(
-      error_of(flat),
-      at(line_with(flat, "radius: 0}}")) + "bodies.0.shape.sphere.radius: ", "must be > 0, got 0");
+  EXPECT_ERROR(error_of(flat),
+               at(line_with(flat, "radius: 0}}")) + "bodies.0.shape.sphere.radius: ",
+               "must be in [1e-09, 1e+06] m (from 1 nm to 1000 km), got 0");
 }
 
 TEST_F(SceneLoader, BoundaryConditionNeedsExactlyOneOfFixAndVelocity) {
