@@ -25,6 +25,7 @@
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "setup/build_model.hpp"
+#include "setup/memory_estimate.hpp"
 
 namespace impact {
 namespace {
@@ -292,13 +293,17 @@ void describe(const Simulation& sim, std::ostream& out) {
   out << "), step used " << fmt(dt) << " s\n";
   out << "steps      about " << static_cast<long>(std::ceil(d.end_time / dt)) << " to end_time "
       << fmt(d.end_time) << " s (more if elements distort)\n";
-  // Per element: corner slots and connectivity, then per integration point
-  // F, stress and state (hex8_full has 8), then the per-element rest.
-  double bytes = m.state.size() * (11 * 24.0 + 16);
-  for (const ElementBatch& b : m.batches) bytes += b.size() * (b.npe * 28.0 + b.points * 160.0 + 140);
+  // The measured peak of a run (setup/memory_estimate.hpp), the figure
+  // build_model() refuses a model larger than memory by.
+  const double bytes = model_bytes(m);
   // Wall time: a short calibration run on a copy of the model (no outputs):
-  // the first steps, at most 20 or about half a second.
-  {
+  // the first steps, at most 20 or about half a second; not when the copy
+  // would not fit beside the model.
+  const double memory = machine_memory_bytes();
+  if (memory > 0 && 2 * bytes > memory) {
+    out << "wall time  not estimated (the calibration run needs a copy of the model, "
+        << memory_text(bytes) << ", and this machine has " << memory_text(memory) << ")\n";
+  } else {
     Simulation cal(m, RunOptions{"", true, false, 0});
     const auto t0 = std::chrono::steady_clock::now();
     int steps = 0;
@@ -319,7 +324,7 @@ void describe(const Simulation& sim, std::ostream& out) {
     }
   }
   out << "elements   " << m.element_count() << ", nodes " << m.state.size() << ", memory about "
-      << fmt(bytes / 1048576.0, 3) << " MiB\n";
+      << fmt(bytes / 1048576.0, 3) << " MiB (this machine: " << memory_text(memory) << ")\n";
 }
 
 // Runs the embedded plot script with Debian's python3 (the python3 on PATH

@@ -1,6 +1,6 @@
 # mesh/: generators by family and readers by format (VTK stays inside the readers).
 add_library(impact_mesh STATIC
   mesh_generators.cpp generate_grid.cpp generate_ogrid.cpp generate_sphere.cpp
-  mesh_readers.cpp read_gmsh.cpp read_vtk.cpp)
+  mesh_readers.cpp read_gmsh.cpp read_vtk.cpp mesh_size.cpp)
 target_link_libraries(impact_mesh PUBLIC impact_scene
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy impact_warnings)

@@ -69,6 +69,11 @@ MeshFile read_mesh_file(const std::string& path, const SourceRef& where) {
   if (!std::filesystem::exists(path, ec)) throw SceneError(where, path + ": no such file");
   if (std::filesystem::is_directory(path, ec))
     throw SceneError(where, path + ": is a directory, not a mesh file");
+  // A device or a pipe named x.msh would be read without end (/dev/zero) or
+  // block (a FIFO): a mesh is a regular file.
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw SceneError(
+        where, path + ": not a regular file (a device, a pipe or a socket); a mesh is a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(where, path + ": cannot open the file");
   if (ext != ".msh") return read_vtk(path, ext == ".vtk", where);

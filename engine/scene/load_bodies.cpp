@@ -270,6 +270,9 @@ void SceneReader::read_mesh_file(MeshDef& mesh, const Map& raw, const Value& fil
     file.fail("no such file: " + mesh.file +
               (relative ? " (a relative path is from the scene file's folder)" : ""));
   if (fs::is_directory(path, ec)) file.fail(mesh.file + " is a directory, not a mesh file");
+  // /dev/zero or a FIFO named x.msh would be read without end or block.
+  if (!fs::is_regular_file(path, ec))
+    file.fail(mesh.file + " is not a regular file (a device, a pipe or a socket), not a mesh file");
 
   if (auto x = m.find("blocks")) {
     const std::vector<Value> items = x->items();

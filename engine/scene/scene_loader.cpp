@@ -208,15 +208,37 @@ void SceneReader::read_bulk_viscosity(const Map& root) {
 
 namespace {
 
+// The most bytes read from a scene file: the demos' largest scene is 3 KB
+// and a scene with long point lists a few hundred; 16 MiB is far past any
+// scene (meshes go in mesh files), and `impact check /dev/zero` ends at once.
+constexpr std::streamsize kMaxSceneBytes = 16 << 20;
+
 std::string read_file(const std::string& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw SceneError(path + ": cannot open scene file");
+  // A device (/dev/zero, a terminal) or a socket is not a scene; a pipe is
+  // read (`impact check <(...)`), up to the cap below.
+  if (fs::exists(st) && !fs::is_regular_file(st) && !fs::is_fifo(st))
+    throw SceneError(path + ": not a regular file (" +
+                     (fs::is_character_file(st) ? std::string("a character device")
+                      : fs::is_block_file(st)   ? std::string("a block device")
+                                                : std::string("a socket or special file")) +
+                     "); a scene is a YAML file");
   std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec))
-    throw SceneError(path + ": cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!in) throw SceneError(path + ": cannot open scene file");
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk), in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (static_cast<std::streamsize>(text.size()) > kMaxSceneBytes)
+      throw SceneError(path + ": larger than " + std::to_string(kMaxSceneBytes >> 20) +
+                       " MiB, not a scene file (a scene is a few KB of YAML; meshes go in mesh "
+                       "files: mesh.file)");
+  }
   if (in.bad()) throw SceneError(path + ": cannot read scene file");
-  return text.str();
+  return text;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "mesh/mesh_generators.hpp"
 #include "mesh/mesh_readers.hpp"
 #include "model/boundary.hpp"
+#include "setup/memory_estimate.hpp"
 #include "setup/setup_parts.hpp"
 
 namespace impact {
@@ -134,6 +135,10 @@ Model build_model(const SceneDef& def) {
                            : def.dimension == Dimension::plane_strain ? Formulation::plane_strain
                                                                       : Formulation::axisymmetric;
 
+  // A model larger than memory is refused before its meshes are made (a
+  // generated mesh from its cells, a VTK file from the counts it declares),
+  // and again with the meshes' own counts before the model's arrays.
+  check_model_memory(def);
   // Meshes first: node numbering is body after body.
   std::vector<Mesh> meshes(def.bodies.size());
   std::vector<std::map<std::string, std::vector<int>>> groups(def.bodies.size());
@@ -185,6 +190,7 @@ Model build_model(const SceneDef& def) {
     m.bodies.push_back(body);
   }
 
+  check_model_memory(def, meshes);
   m.state.resize(nodes);
   m.info.X.assign(nodes, Vec3::Zero());
   m.info.body.assign(nodes, 0);

@@ -4,12 +4,23 @@
 // reason, and nothing written. Each test failed before its fix (the comment
 // above it says how).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
 
 #include "cli/cli_fixture.hpp"
+#include "model/step_types.hpp"
+#include "setup/memory_estimate.hpp"
+
+#ifndef IMPACT_BINARY
+#error "IMPACT_BINARY must be defined (tests/engine/CMakeLists.txt)"
+#endif
 
 namespace impact {
 namespace {
@@ -101,6 +112,164 @@ TEST(CliRanges, BoundsAreAccepted) {
   scene = replaced(scene, "output:\n", "gravity: [0, 0, -1.0e8]\noutput:\n");
   run_bad(b, scene, {"--set", "end_time=1e-7"});
   EXPECT_EQ(b.r.code, 0) << b.r.err;
+}
+
+// ---------------------------------- defect 3: bounded reads, memory estimates
+
+// A character device as the scene: before the fix the loader read /dev/zero
+// without end (memory grew until the allocation failed: "out of memory while
+// building the model" after 2 GB under ulimit -v, without it the machine's
+// 23 GB). Now refused before reading; the 1 s bound is a hang's test, the
+// refusal takes milliseconds.
+TEST(CliLimits, DevZeroAsTheScene) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Outcome r = cli({"check", "/dev/zero"});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "impact: /dev/zero: not a regular file (a character device); a scene is a YAML file\n");
+  EXPECT_LT(seconds, 1.0);
+}
+
+// A scene file past the 16 MiB cap (a valid scene followed by 17 MiB of
+// comments) is refused without being parsed; before the fix it was read
+// whole and run.
+TEST(CliLimits, SceneFileLargerThanTheCap) {
+  BadRun b;
+  std::string big = kBase;
+  const std::string comment = "# " + std::string(97, 'x') + "\n";  // 100 bytes
+  big.reserve(big.size() + 17 * (1 << 20) + 100);
+  while (big.size() < 17u * (1 << 20)) big += comment;
+  run_bad(b, big);
+  EXPECT_BAD_INPUT(b, b.file + ": larger than 16 MiB, not a scene file");
+}
+
+// A mesh.file that is a device: before the fix /dev/zero (through a link
+// named zero.msh) was opened and read as an empty file ("the file is
+// empty"), and a FIFO would block. Now refused at the key, as not a file.
+TEST(CliLimits, MeshFileThatIsADevice) {
+  BadRun b;
+  fs::create_symlink("/dev/zero", b.dir.path() / "zero.msh");
+  const std::string scene = replaced(kBase,
+                                     "generate: box\n      size: [0.01, 0.01, 0.04]\n      cells: "
+                                     "[1, 1, 4]\n      origin: [0, 0, 1.0e-7]",
+                                     "file: zero.msh");
+  run_bad(b, replaced(scene,
+                      "  - nodes:\n      body: bar\n      box: [[-1, -1, 0.039], [1, 1, 1]]\n    "
+                      "fix: [x, y]\n",
+                      ""));
+  EXPECT_EQ(b.r.code, 2) << b.r.err;
+  EXPECT_NE(b.r.err.find(located(b, line_with(scene, "file: zero.msh"), "bodies.0.mesh.file") +
+                         " " + (b.dir.path() / "zero.msh").string() +
+                         " is not a regular file (a device, a pipe or a socket), not a mesh file"),
+            std::string::npos)
+      << b.r.err;
+  EXPECT_FALSE(fs::exists(b.dir.path() / "out"));
+}
+
+// kBase's bar as an N^3 box.
+std::string box_of(int n) {
+  const std::string c = std::to_string(n);
+  return replaced(kBase, "cells: [1, 1, 4]", "cells: [" + c + ", " + c + ", " + c + "]");
+}
+
+// The issue's 440^3 box: refused at the mesh key from its cells, before
+// any allocation (well under a second), with the estimate and this
+// machine's memory. The estimate: 440^3 = 85 184 000 hex8 and 441^3 =
+// 85 766 121 nodes at 930 and 540 bytes (memory_estimate.hpp) are 117 GiB,
+// plus a ContactPoint per node for the bar-wall pair. Before the fix the
+// box passed the size check and was generated (about 45 GB: the allocation
+// failed, or the kernel killed the process).
+TEST(CliMemory, BoxLargerThanMemoryRefusedAtLoad) {
+  const double body = 540.0 * 85766121 + 930.0 * 85184000;
+  const double total = body + static_cast<double>(sizeof(ContactPoint)) * 85766121;
+  if (machine_memory_bytes() >= total) GTEST_SKIP() << "this machine holds 440^3 hex8";
+  BadRun b;
+  const std::string scene = box_of(440);
+  const auto t0 = std::chrono::steady_clock::now();
+  run_bad(b, scene);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+  EXPECT_BAD_INPUT(b, located(b, line_with(scene, "    mesh:"), "bodies.0.mesh") +
+                          " the model needs about " + memory_text(total) +
+                          " (this body: 85184000 hex8 elements and 85766121 nodes, " +
+                          memory_text(body) + "), more than this machine's memory (" +
+                          memory_text(machine_memory_bytes()) + "); give fewer cells");
+  EXPECT_EQ(memory_text(body), "117 GiB");
+}
+
+// 1200^3 (1.7e9 hex8, 2.7 TiB by the estimate): refused on any machine.
+TEST(CliMemory, BoxOfTerabytesRefusedAnywhere) {
+  const double nodes = 1201.0 * 1201 * 1201, elements = 1200.0 * 1200 * 1200;
+  const double total =
+      540 * nodes + 930 * elements + static_cast<double>(sizeof(ContactPoint)) * nodes;
+  BadRun b;
+  run_bad(b, box_of(1200));
+  EXPECT_BAD_INPUT(b, "bodies.0.mesh: the model needs about " + memory_text(total) +
+                          " (this body: 1728000000 hex8 elements and 1732323601 nodes");
+  EXPECT_TRUE(memory_text(total).ends_with(" TiB")) << memory_text(total);
+}
+
+// A legacy .vtk whose POINTS line declares 2e9 points (48 GB of doubles)
+// in a 200-byte file: refused from the declared count before VTK reads it.
+// Before the fix VTK allocated for it (exit 2 only through the catch of
+// std::bad_alloc, or a process the kernel killed where 48 GB could be
+// reserved).
+TEST(CliMemory, VtkDeclaringTooManyPoints) {
+  BadRun b;
+  std::ofstream(b.dir.path() / "big.vtk") << "# vtk DataFile Version 3.0\nbig\nASCII\n"
+                                             "DATASET UNSTRUCTURED_GRID\n"
+                                             "POINTS 2000000000 double\n0 0 0\n";
+  const std::string scene = replaced(kBase,
+                                     "generate: box\n      size: [0.01, 0.01, 0.04]\n      cells: "
+                                     "[1, 1, 4]\n      origin: [0, 0, 1.0e-7]",
+                                     "file: big.vtk");
+  run_bad(b, replaced(scene,
+                      "  - nodes:\n      body: bar\n      box: [[-1, -1, 0.039], [1, 1, 1]]\n    "
+                      "fix: [x, y]\n",
+                      ""));
+  EXPECT_EQ(b.r.code, 2) << b.r.err;
+  EXPECT_NE(b.r.err.find(located(b, line_with(scene, "    mesh:"), "bodies.0.mesh") + " " +
+                         (b.dir.path() / "big.vtk").string() + ": the model needs about "),
+            std::string::npos)
+      << b.r.err;
+  EXPECT_FALSE(fs::exists(b.dir.path() / "out"));
+  EXPECT_NE(b.r.err.find("and 2000000000 nodes"), std::string::npos) << b.r.err;
+}
+
+// The peak resident size of the impact binary on `scene`, in bytes.
+double peak_bytes(const TempDir& dir, const std::string& scene) {
+  const std::string file = (dir.path() / "peak.yaml").string();
+  std::ofstream(file) << replaced(scene, "SCENE_OUT", (dir.path() / "peak_out").string());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(IMPACT_BINARY, IMPACT_BINARY, "run", file.c_str(), "--quiet", "--threads", "1", "--set",
+          "end_time=1e-9", "--set", "output.frames=0", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage use{};
+  EXPECT_EQ(wait4(pid, &status, 0, &use), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  return use.ru_maxrss * 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// The estimate that build_model() refuses by, against the peak of a real
+// run: a 64^3 box (274 625 nodes, 262 144 hex8) less the peak of the
+// 1 x 1 x 4 bar (the binary, its libraries, TBB). No contact pair: the
+// estimate counts a pair's reserved contacts, which only become resident
+// as nodes touch. Within 15%: the constants were measured on such boxes
+// (memory_estimate.hpp, within 5% there); the allocator's rounding and the
+// thread stacks vary from machine to machine.
+TEST(CliMemory, EstimateAgreesWithThePeakOfARun) {
+  TempDir dir;
+  const std::string no_contact =
+      replaced(kBase, "contacts:\n  - pair: [bar, wall]\n    friction: 0.0\n", "");
+  const double base = peak_bytes(dir, no_contact);
+  const double peak =
+      peak_bytes(dir, replaced(no_contact, "cells: [1, 1, 4]", "cells: [64, 64, 64]")) - base;
+  const double estimate = 540.0 * 274625 + 930.0 * 262144;
+  EXPECT_NEAR(peak / estimate, 1.0, 0.15) << "peak " << peak << " B, estimate " << estimate << " B";
 }
 
 }  // namespace

@@ -282,8 +282,9 @@ TEST(CliNoTerminate, EosOnTet4ByOverride) {
 
 // A .vtu that declares 1e12 points: the reader's allocation fails. Before
 // the fix std::bad_alloc ended in terminate (exit 134); now exit 2 at the
-// mesh key. AddressSanitizer's allocator aborts on such a request instead
-// of throwing, so the test runs only without it.
+// mesh key, refused from the declared count before VTK allocates
+// (setup/memory_estimate.hpp; test_input_checks has the figures). AddressSanitizer's allocator
+// aborts on such a request instead of throwing, so the test runs only without it.
 TEST(CliNoTerminate, MeshTooLargeForMemory) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer aborts on a 24 TB allocation instead of throwing";
@@ -317,7 +318,7 @@ TEST(CliNoTerminate, MeshTooLargeForMemory) {
           ""));
   EXPECT_EQ(b.r.code, 2) << b.r.err;
   EXPECT_NE(b.r.err.find(located(b, line_with(scene, "    mesh:"), "bodies.0.mesh") + " " +
-                         (b.dir.path() / "big.vtu").string() + ": not enough memory to read it"),
+                         (b.dir.path() / "big.vtu").string() + ": the model needs about "),
             std::string::npos)
       << b.r.err;
   EXPECT_FALSE(fs::exists(b.dir.path() / "out"));
