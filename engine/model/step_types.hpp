@@ -62,7 +62,8 @@ struct ContactStats {
 
 // The first steps of a run that starts from rest have energies of
 // round-off size, and the second-order error of the balance is a large
-// fraction of them: neither the 10% stop nor max_abs_error looks at them.
+// fraction of them: neither the 10% stop nor max_abs_error looks at them
+// (max_abs_error does at the last step, step/account_energy.cpp).
 inline constexpr long kEnergyGraceSteps = 20;
 
 struct Energies {
@@ -70,7 +71,7 @@ struct Energies {
   double external_nodal = 0;            // work of f_ext (gravity, reactions) on the nodes
   double initial = 0;                   // E_0
   double scale = 0;                     // max over the run of E_kin, E_int, |W_ext|, E_0
-  double error = 0, max_abs_error = 0;  // max over the steps after kEnergyGraceSteps
+  double error = 0, max_abs_error = 0;  // max after kEnergyGraceSteps and at the end
   std::vector<double> body_kinetic, body_internal;
 };
 

@@ -6,7 +6,8 @@ namespace impact::scene_reader {
 // ---------------------------------------------------------------- contacts
 
 ContactDef SceneReader::read_contact(const Value& v) {
-  const Map m(v, {"pair", "method", "friction", "friction_direction", "penalty"});
+  const Map m(v, {"pair", "method", "friction", "friction_direction", "penalty",
+                  "allow_initial_penetration"});
   ContactDef c;
   c.where = v.where();
   const Value pair = m.get("pair");
@@ -39,6 +40,7 @@ ContactDef SceneReader::read_contact(const Value& v) {
   // Read whatever the method or friction: a study that varies those with
   // --set must not have to delete these keys.
   if (auto x = m.find("friction_direction")) c.friction_direction = unit_vector(*x);
+  if (auto x = m.find("allow_initial_penetration")) c.allow_initial_penetration = x->boolean();
   if (auto x = m.find("penalty"))
     c.penalty_scale = Map(*x, {"scale"}).get("scale").in(ranges::kPenaltyScale);
   return c;

@@ -164,6 +164,9 @@ struct ContactDef {
   bool orthotropic = false;
   Vec3 friction_direction = Vec3::UnitX();
   double penalty_scale = 0.1;
+  // Surfaces that overlap at t = 0 are refused unless this is set (README,
+  // contract additions; setup/initial_penetration.cpp).
+  bool allow_initial_penetration = false;
   SourceRef where;
 };
 

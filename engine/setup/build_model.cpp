@@ -408,6 +408,7 @@ Model build_model(const SceneDef& def) {
     m.contacts.push_back(p);
   }
   m.probes = resolve_probes(m, def.output.probes);
+  check_initial_penetration(m, def);
   return m;
 }
 

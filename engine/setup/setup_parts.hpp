@@ -30,6 +30,11 @@ std::vector<int> select_nodes(const Model& m, const NodeSelectDef& sel,
 // The penalty springs of a body's boundary nodes (penalty_springs.cpp).
 ContactPair::PenaltySprings penalty_springs(const Model& m, int body, double scale);
 
+// Refuses (SceneError at the contact) a pair whose surfaces overlap at t = 0
+// beyond 1e-6 of the body's size, unless the contact allows it
+// (initial_penetration.cpp).
+void check_initial_penetration(const Model& m, const SceneDef& def);
+
 // A free rigid body's mass, centre and inertia from its mesh, at its initial
 // position and velocity (rigid_bodies.cpp).
 RigidBody make_rigid_body(const Model& m, int body_index);

@@ -128,7 +128,16 @@ void account_energy(Model& m, const StepTimes& st, Energies& e) {
   const double balance =
       e.kinetic + e.internal + e.hourglass + e.contact_work + e.friction - external - e.initial;
   e.error = e.scale > 0 ? balance / e.scale : 0.0;
-  if (st.step >= kEnergyGraceSteps) e.max_abs_error = std::max(e.max_abs_error, std::abs(e.error));
+  // The first kEnergyGraceSteps are skipped (model/step_types.hpp), but the
+  // last step always counts, so that max_abs_error is never below the final
+  // |error|: before, a run of fewer than 20 steps reported
+  // max_abs_energy_error 0 beside an energy_error of 0.088. (Counting every
+  // early step of a run with E_0 > 0 was tried: the transients of a first
+  // impact then dominate: 0.065 on the contact patch test, whose error
+  // after them stays below the 1% it asserts.)
+  const bool final = st.t >= m.def.end_time * (1 - 1e-12);  // Simulation::step's test
+  if (st.step >= kEnergyGraceSteps || final)
+    e.max_abs_error = std::max(e.max_abs_error, std::abs(e.error));
   // The forces at x^n become the old ones of the next step. The impulses of
   // t = 0 were counted whole, by the impulse formula: they take no part in
   // the next trapezoid.

@@ -272,5 +272,109 @@ TEST(CliMemory, EstimateAgreesWithThePeakOfARun) {
   EXPECT_NEAR(peak / estimate, 1.0, 0.15) << "peak " << peak << " B, estimate " << estimate << " B";
 }
 
+// ------------------------------------ defect 10: initial penetration, energy
+
+// A plate with a rigid ball placed into it (a 5 mm overlap): the plate's
+// 10 x 10 x 2 box has its top at z = 0 and a node every 10 mm, so the ball
+// of radius 10 mm centred 5 mm above the top holds exactly one node, (0, 0,
+// 0), 5 mm deep, node 5 + 11 x 5 + 121 x 2 = 302. The node (0, 0, -0.005)
+// lies on the sphere (|x - c| = R, within the 1e-8 m tolerance). Before
+// the fix the run completed (contact work -1788 J against 20 J of kinetic
+// energy in the issue's version of it).
+const std::string kBallInPlate = R"(end_time: 1.0e-5
+materials:
+  al: {model: elastic, density: 2700, young: 70.0e9, poisson: 0.3}
+  steel: {model: rigid, density: 7800}
+bodies:
+  - name: plate
+    type: deformable
+    material: al
+    mesh: {generate: box, size: [0.1, 0.1, 0.01], cells: [10, 10, 2], origin: [-0.05, -0.05, -0.01]}
+  - name: ball
+    type: rigid
+    material: steel
+    shape: {sphere: {center: [0, 0, 0.005], radius: 0.01}}
+    initial_velocity: [0, 0, -10]
+contacts:
+  - pair: [plate, ball]
+boundary_conditions:
+  - nodes: {body: plate, box: [[-1, -1, -1], [1, 1, -0.0099]]}
+    fix: [x, y, z]
+output:
+  dir: SCENE_OUT
+  frames: 2
+)";
+
+TEST(CliPenetration, RigidBallInsideAPlate) {
+  expect_refused(kBallInPlate, "  - pair: [plate, ball]", "contacts.0",
+                 "1 node of body 'plate' is inside 'ball' at t = 0, up to 0.005 m deep (node 302 "
+                 "at (0, 0, 0)); the tolerance is 1e-08 m (1e-6 of the size): place the bodies "
+                 "apart, or give the contact allow_initial_penetration: true to run it so");
+}
+
+// kBase's bar 1 mm below the wall's plane: its 4 bottom nodes (the 1 x 1
+// cross-section's corners) at z = -1 mm; the tolerance is 1e-6 of the
+// bar's diagonal, sqrt(0.01^2 + 0.01^2 + 0.04^2) = 0.04243 m.
+TEST(CliPenetration, BarBelowAPlane) {
+  expect_refused(replaced(kBase, "origin: [0, 0, 1.0e-7]", "origin: [0, 0, -1.0e-3]"),
+                 "  - pair: [bar, wall]", "contacts.0",
+                 "4 nodes of body 'bar' are inside 'wall' at t = 0, up to 0.001 m deep (node 0 at "
+                 "(0, 0, -0.001)); the tolerance is 4.243e-08 m");
+}
+
+// A body placed touching (gap 0, kBase's origin at z = 0) is no
+// penetration: the control.
+TEST(CliPenetration, TouchingIsNotPenetrating) {
+  BadRun b;
+  run_bad(b, replaced(kBase, "origin: [0, 0, 1.0e-7]", "origin: [0, 0, 0]"));
+  EXPECT_EQ(b.r.code, 0) << b.r.err;
+}
+
+double json_number(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\": ([-+0-9.eE]+)");
+  if (!std::regex_search(json, m, re)) {
+    ADD_FAILURE() << key << " not in " << json;
+    return NAN;
+  }
+  return std::stod(m[1]);
+}
+
+// allow_initial_penetration: true runs it, and the energy check sees it:
+// max_abs_energy_error is at least the final |energy_error| (a maximum over
+// the run that holds the last step). The run may end unstable (exit 3:
+// the balance passes 10% as the node is pushed out) or complete; either
+// way its summary is written.
+TEST(CliPenetration, AllowedAndSeenByTheEnergyCheck) {
+  BadRun b;
+  run_bad(b, replaced(kBallInPlate, "  - pair: [plate, ball]\n",
+                      "  - pair: [plate, ball]\n    allow_initial_penetration: true\n"));
+  EXPECT_TRUE(b.r.code == 0 || b.r.code == 3) << b.r.err;
+  const std::string summary = slurp(b.dir.path() / "out" / "summary.json");
+  const double error = json_number(summary, "energy_error");
+  const double max = json_number(summary, "max_abs_energy_error");
+  EXPECT_GT(std::abs(error), 0.0) << summary;
+  EXPECT_GE(max, std::abs(error)) << summary;
+}
+
+// kBase runs 1 step (end_time 1 us, a stable step of about 1.5 us) and
+// meets the wall in it: history.csv's energy_error is 0.0219 at step 1.
+// max_abs_energy_error is the largest |energy_error| of the history rows
+// (the run writes a row at every step here), to the 9 significant digits
+// the row prints (a relative 5e-9 at most; 1e-8 allowed). Before the fix it was 0: the first 20
+// steps were never counted.
+TEST(CliEnergy, MaxAbsEnergyErrorCountsTheFirstSteps) {
+  BadRun b;
+  run_bad(b, kBase);
+  ASSERT_EQ(b.r.code, 0) << b.r.err;
+  const std::string summary = slurp(b.dir.path() / "out" / "summary.json");
+  double largest = 0;
+  const std::vector<std::string> rows = split(slurp(b.dir.path() / "out" / "history.csv"), '\n');
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (!rows[k].empty()) largest = std::max(largest, std::abs(std::stod(split(rows[k], ',')[9])));
+  EXPECT_GT(largest, 0.01) << "the bar meets the wall in its step";
+  EXPECT_NEAR(json_number(summary, "max_abs_energy_error"), largest, 1e-8 * largest);
+}
+
 }  // namespace
 }  // namespace impact

@@ -23,6 +23,8 @@ Model block(Dimension dim, const std::string& element) {
   SceneDef def = test::block_scene(dim, Vec3(0.03, 0.02, 0.01), {6, 4, 3});
   def.bodies[0].element = element;
   test::add_plane(def, "floor", Vec3(0, 0.006, 0), Vec3(0, 1, 0), 0.0);
+  // The plane cuts the block on purpose (setup/initial_penetration.cpp).
+  def.contacts.back().allow_initial_penetration = true;
   return build_model(def);
 }
 

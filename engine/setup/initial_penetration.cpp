@@ -1,0 +1,86 @@
+// Initial penetration (issue 14, defect 10): a contact pair whose surfaces
+// overlap at t = 0 beyond a small tolerance is refused at the contact's key,
+// naming the nodes, the depth and the pair, unless the contact says
+// allow_initial_penetration: true. Such a run pushes the nodes out in its
+// first steps with forces no physics gave: a rigid ball placed 5 mm into a
+// plate "completed" with contact work -1788 J against 20 J of kinetic
+// energy.
+//
+// Checked here for the pairs whose gap is a closed form at t = 0: a body's
+// boundary nodes against an analytic surface (its candidates, gap() of
+// geometry/analytic_surface.hpp) and a body's nodes against a rigid ball
+// (|x - c| - R). Two meshed bodies overlapping are found by the contact
+// search (contact/), which setup/ may not include: not checked here.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "setup/setup_parts.hpp"
+
+namespace impact {
+namespace {
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+// The diagonal of a body's bounding box at t = 0 (its size).
+double body_size(const Model& m, const Body& b) {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (int i = b.first_node; i < b.first_node + b.node_count; ++i) {
+    lo = lo.cwiseMin(m.info.X[i]);
+    hi = hi.cwiseMax(m.info.X[i]);
+  }
+  return b.node_count > 0 ? (hi - lo).norm() : 0.0;
+}
+
+}  // namespace
+
+// The tolerance: 1e-6 of the body's size (1 um on a 1 m body). A body
+// placed touching a surface (gap 0, or a rounding below it: 1e-16 of the
+// coordinates) passes; a mesh's faceted curve inside a cavity of the same
+// radius has its nodes on the curve, within rounding.
+void check_initial_penetration(const Model& m, const SceneDef& def) {
+  for (std::size_t k = 0; k < m.contacts.size() && k < def.contacts.size(); ++k) {
+    const ContactPair& p = m.contacts[k];
+    const ContactDef& cd = def.contacts[k];
+    if (cd.allow_initial_penetration || p.kind == ContactPair::Kind::bodies) continue;
+    const Body& body = m.bodies[p.a];
+    const Body& other = m.bodies[p.b];
+    double tol = 1e-6 * body_size(m, body);
+    if (p.kind == ContactPair::Kind::ball) tol = std::min(tol, 1e-6 * other.ball_radius);
+    const auto gap = [&](int i) {
+      const Vec3& x = m.info.X[i];
+      if (p.kind == ContactPair::Kind::ball)
+        return (x - m.info.X[other.first_node]).norm() - other.ball_radius;
+      return other.surface.gap(x);
+    };
+    int count = 0, deepest = -1;
+    double depth = 0;
+    const auto visit = [&](int i) {
+      const double g = gap(i);
+      if (!(g < -tol)) return;
+      ++count;
+      if (-g > depth) depth = -g, deepest = i;
+    };
+    if (p.kind == ContactPair::Kind::ball) {
+      for (int i = body.first_node; i < body.first_node + body.node_count; ++i) visit(i);
+    } else {
+      for (int i : p.candidates) visit(i);
+    }
+    if (count == 0) continue;
+    const Vec3& x = m.info.X[deepest];
+    throw SceneError(
+        cd.where, std::to_string(count) + " node" + (count == 1 ? "" : "s") + " of body '" +
+                      body.name + "' " + (count == 1 ? "is" : "are") + " inside '" + other.name +
+                      "' at t = 0, up to " + number(depth) + " m deep (node " +
+                      std::to_string(deepest - body.first_node) + " at (" + number(x.x()) + ", " +
+                      number(x.y()) + ", " + number(x.z()) + ")); the tolerance is " + number(tol) +
+                      " m (1e-6 of the size): place the bodies apart, or give the contact "
+                      "allow_initial_penetration: true to run it so");
+  }
+}
+
+}  // namespace impact
