@@ -205,6 +205,21 @@ std::string fmt(double v, int prec = 4) {
   return b;
 }
 
+// "" or, when output.frames asks for more frames than the run has steps
+// (a step writes at most one frame, output/write_outputs.cpp), how many
+// will be written by the first step's count of steps.
+std::string frames_notice(const Simulation& sim) {
+  const SceneDef& d = sim.model().def;
+  const double dt = d.time_step.fixed ? *d.time_step.fixed : d.time_step.cfl * sim.stable_step();
+  const double outputs = std::ceil(d.end_time / dt) + 1;  // the steps' outputs, t = 0 included
+  if (!(d.output.frames > outputs)) return {};
+  return "output.frames asks for " + std::to_string(d.output.frames) +
+         " frames, but a step writes at most one and the run has about " +
+         std::to_string(static_cast<long>(outputs) - 1) + " steps: about " +
+         std::to_string(static_cast<long>(outputs)) +
+         " frames will be written (fewer than requested)";
+}
+
 void describe(const Simulation& sim, std::ostream& out) {
   const Model& m = sim.model();
   const SceneDef& d = m.def;
@@ -291,8 +306,12 @@ void describe(const Simulation& sim, std::ostream& out) {
     out << "stable step " << fmt(stable) << " s (no element limits it";
   if (stable < c.dt_min) out << "; the elements alone allow " << fmt(c.dt_min) << " s, penalty springs cut it";
   out << "), step used " << fmt(dt) << " s\n";
-  out << "steps      about " << static_cast<long>(std::ceil(d.end_time / dt)) << " to end_time "
-      << fmt(d.end_time) << " s (more if elements distort)\n";
+  // end_time over the first step: a lower bound (the step falls as elements
+  // distort; a 3D Taylor bar predicted 1,604 took 13,185), said so.
+  out << "steps      at least about " << static_cast<long>(std::ceil(d.end_time / dt))
+      << " to end_time " << fmt(d.end_time)
+      << " s (end_time / the first step: a lower bound, the step falls as elements distort)\n";
+  if (const std::string n = frames_notice(sim); !n.empty()) out << "frames     " << n << "\n";
   // The measured peak of a run (setup/memory_estimate.hpp), the figure
   // build_model() refuses a model larger than memory by.
   const double bytes = model_bytes(m);
@@ -314,7 +333,8 @@ void describe(const Simulation& sim, std::ostream& out) {
     }
     if (steps > 0) {
       const double per_step = wall / steps;
-      out << "wall time  about " << fmt(per_step * std::ceil(d.end_time / dt), 3) << " s (";
+      out << "wall time  at least about " << fmt(per_step * std::ceil(d.end_time / dt), 3)
+          << " s (";
       if (m.element_count() > 0)
         out << fmt(per_step * 1e6 / m.element_count(), 3) << " us per element-cycle";
       else
@@ -450,6 +470,8 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
     describe(*sim, out);
     return 0;
   }
+  if (const std::string n = frames_notice(*sim); !n.empty() && !a.quiet)
+    err << "impact: notice: " << n << "\n";
   const RunResult r = [&] {
     const StopSignals stop_signals;
     return sim->run();

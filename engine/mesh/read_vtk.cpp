@@ -8,7 +8,9 @@
 #include <vtkFieldData.h>
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkOutputWindow.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
@@ -36,6 +38,55 @@ class VtkMessages : public vtkCommand {
     (event == vtkCommand::ErrorEvent ? errors : warnings).push_back(s);
   }
   std::vector<std::string> errors, warnings;
+};
+
+// VTK's output window, replaced while a file is read: messages that VTK
+// prints without an object to observe (vtkGenericWarningMacro: "Error
+// reading ascii data", an array's failed allocation) went to stderr as raw
+// coloured log lines beside our message (issue 14, defect 12). They are
+// kept, and the first one joins the SceneError when the read fails.
+class SilentOutputWindow : public vtkOutputWindow {
+ public:
+  static SilentOutputWindow* New() { return new SilentOutputWindow; }
+  void DisplayText(const char* text) override { keep(text); }
+  void DisplayErrorText(const char* text) override { keep(text); }
+  void DisplayWarningText(const char* text) override { keep(text); }
+  void DisplayGenericWarningText(const char* text) override { keep(text); }
+  void DisplayDebugText(const char*) override {}
+  std::vector<std::string> texts;
+
+ private:
+  void keep(const char* text) {
+    if (!text) return;
+    std::string s(text);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    texts.push_back(s);
+  }
+};
+
+// Installs a SilentOutputWindow for its lifetime and puts the previous one back.
+class QuietVtk {
+ public:
+  // VTK 9 also logs the generic warnings through vtkLogger to stderr: off
+  // while the file is read.
+  QuietVtk()
+      : previous_(vtkOutputWindow::GetInstance()),
+        verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkOutputWindow::SetInstance(window_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~QuietVtk() {
+    vtkOutputWindow::SetInstance(previous_);
+    vtkLogger::SetStderrVerbosity(verbosity_);
+  }
+  QuietVtk(const QuietVtk&) = delete;
+  QuietVtk& operator=(const QuietVtk&) = delete;
+  const std::vector<std::string>& texts() const { return window_->texts; }
+
+ private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  vtkLogger::Verbosity verbosity_;
+  vtkNew<SilentOutputWindow> window_;
 };
 
 bool is_integer_type(int t) {
@@ -92,7 +143,21 @@ constexpr const char* kBlockArrays[] = {"block", "gmsh:physical", "CellEntityIds
 }  // namespace
 
 MeshFile read_vtk(const std::string& path, bool legacy, const SourceRef& where) {
-  const auto fail = [&](const std::string& what) { throw SceneError(where, path + ": " + what); };
+  const QuietVtk quiet;
+  const auto fail = [&](const std::string& what) {
+    // What VTK said on its own, if anything (the last line of its message).
+    std::string said;
+    if (!quiet.texts().empty()) {
+      // "Generic Warning: In FILE, line N\nTEXT" or "CLASS (ADDRESS): TEXT": the TEXT.
+      said = quiet.texts().front();
+      const auto nl = said.rfind('\n');
+      if (nl != std::string::npos) said = said.substr(nl + 1);
+      const auto colon = said.find("): ");
+      if (colon != std::string::npos) said = said.substr(colon + 3);
+      said = " (VTK: " + said + ")";
+    }
+    throw SceneError(where, path + ": " + what + said);
+  };
   // Every object that may report: the reader, its executive and (XML) its
   // parser; with an observer VTK passes the message to it instead of printing.
   vtkNew<VtkMessages> messages;

@@ -429,7 +429,11 @@ TEST(CliCheck, DescribesBarAndWritesNothing) {
   EXPECT_LE(sim.stable_step(), h_over_c * (1 + 1e-9)) << "rounding only";
   EXPECT_GE(sim.stable_step(), h_over_c / 3);
 
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(steps\s+about (\d+))"))) << r.out;
+  ASSERT_TRUE(std::regex_search(
+      r.out, m,
+      std::regex(R"(steps\s+at least about (\d+) to end_time .* \(end_time / the first step: a )"
+                 R"(lower bound, the step falls as elements distort\))")))
+      << r.out;
   const long steps = std::stol(m[1]);
   const double dt_used = def.time_step.cfl * sim.stable_step();
   EXPECT_EQ(steps, static_cast<long>(std::ceil(def.end_time / dt_used)));
@@ -446,7 +450,7 @@ TEST(CliCheck, DescribesBarAndWritesNothing) {
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(stable step [0-9.eE+-]+ s \(element \d+ of body 'bar')")))
       << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(memory about [0-9.]+ MiB)"))) << r.out;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(wall time\s+about ([0-9.eE+-]+) s)"))) << r.out;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(wall time\s+at least about ([0-9.eE+-]+) s)"))) << r.out;
   EXPECT_GT(std::stod(m[1]), 0.0);
 }
 

@@ -237,6 +237,13 @@ TEST(CliMemory, VtkDeclaringTooManyPoints) {
   EXPECT_NE(b.r.err.find("and 2000000000 nodes"), std::string::npos) << b.r.err;
 }
 
+// `scene` (SCENE_OUT -> DIR/scene_out) as DIR/base.yaml.
+std::string write_scene(const TempDir& dir, const std::string& scene) {
+  const std::string file = (dir.path() / "base.yaml").string();
+  std::ofstream(file) << replaced(scene, "SCENE_OUT", (dir.path() / "scene_out").string());
+  return file;
+}
+
 // The peak resident size of the impact binary on `scene`, in bytes.
 double peak_bytes(const TempDir& dir, const std::string& scene) {
   const std::string file = (dir.path() / "peak.yaml").string();
@@ -374,6 +381,35 @@ TEST(CliEnergy, MaxAbsEnergyErrorCountsTheFirstSteps) {
     if (!rows[k].empty()) largest = std::max(largest, std::abs(std::stod(split(rows[k], ',')[9])));
   EXPECT_GT(largest, 0.01) << "the bar meets the wall in its step";
   EXPECT_NEAR(json_number(summary, "max_abs_energy_error"), largest, 1e-8 * largest);
+}
+
+// ------------------------------------------------ defect 12: small things
+
+// kBase has 1 step (end_time 1 us, a stable step of about 1.5 us): its two
+// outputs, t = 0 and the end, can hold 2 frames, not the 5 asked for. The
+// run says so before it starts, with the count that it then writes
+// (frames/bar_NNNNNN.vtu), and check says it too. Before the fix 2 frames
+// were written without a word.
+TEST(CliSmall, FewerFramesThanRequestedAreAnnounced) {
+  TempDir dir;
+  const std::string scene = replaced(kBase, "frames: 2", "frames: 5");
+  const std::string file = (dir.path() / "scene.yaml").string();
+  std::ofstream(file) << replaced(scene, "SCENE_OUT", (dir.path() / "scene_out").string());
+  const std::string notice =
+      "output.frames asks for 5 frames, but a step writes at most one and the run has about 1 "
+      "steps: about 2 frames will be written (fewer than requested)";
+  const Outcome r = cli({"run", file, "--out", (dir.path() / "out").string(), "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("impact: notice: " + notice + "\n"), std::string::npos) << r.err;
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dir.path() / "out" / "frames"))
+    frames += e.path().filename().string().starts_with("bar_");
+  EXPECT_EQ(frames, 2);
+  const Outcome c = cli({"check", file, "--threads", "1"});
+  EXPECT_NE(c.out.find("frames     " + notice + "\n"), std::string::npos) << c.out;
+  // The control: 2 frames asked, 2 written, no notice.
+  const Outcome quiet = cli({"check", write_scene(dir, kBase), "--threads", "1"});
+  EXPECT_EQ(quiet.out.find("frames     "), std::string::npos) << quiet.out;
 }
 
 }  // namespace

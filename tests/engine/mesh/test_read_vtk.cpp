@@ -166,4 +166,21 @@ TEST_F(MeshReadersTest, VtkUnsupportedCellAndBadFiles) {
 }
 
 }  // namespace
+// A legacy .vtk cut inside its points: VTK's reader warns through its
+// output window and vtkLogger, which printed a raw coloured line on stderr
+// beside our message (issue 14, defect 12). Now stderr stays empty and what
+// VTK said is part of the SceneError.
+TEST_F(MeshReadersTest, VtkSaysNothingOnStderr) {
+  const std::string path = write("cut.vtk",
+                                 "# vtk DataFile Version 3.0\ncut\nASCII\nDATASET "
+                                 "UNSTRUCTURED_GRID\nPOINTS 8 double\n0 0 0\n1 0 0\n1 1 0\n");
+  ::testing::internal::CaptureStderr();
+  const std::string message = error_of([&] { read_mesh_file(path, kWhere); });
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  EXPECT_EQ(message, kPrefix + path +
+                         ": the file holds no cells (VTK: Error reading ascii data. Possible "
+                         "mismatch of datasize with declaration.)");
+}
+
 }  // namespace impact::readers_test
