@@ -32,6 +32,12 @@ endfunction()
 add_subdirectory(materials)
 add_subdirectory(engine)
 add_subdirectory(broadphase)
+# The bad-input corpus (bad_inputs/run_bad_inputs.py says the format): every
+# case through the real impact binary, check and run: exit 2, file, line and
+# key named, nothing written.
+add_test(NAME test_bad_inputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_bad_inputs.py
+          $<TARGET_FILE:impact> ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
 # The sanitizer pass runs the unit tests only (ctest -LE verification), so
 # its preset does not build the verification tests (IMPACT_VERIFICATION OFF).
 option(IMPACT_VERIFICATION "Build the verification tests (whole scenes)" ON)

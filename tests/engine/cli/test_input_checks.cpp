@@ -269,6 +269,9 @@ double peak_bytes(const TempDir& dir, const std::string& scene) {
 // (memory_estimate.hpp, within 5% there); the allocator's rounding and the
 // thread stacks vary from machine to machine.
 TEST(CliMemory, EstimateAgreesWithThePeakOfARun) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine change the peak";
+#endif
   TempDir dir;
   const std::string no_contact =
       replaced(kBase, "contacts:\n  - pair: [bar, wall]\n    friction: 0.0\n", "");

@@ -1,0 +1,36 @@
+# bad input: a fixed step of 1e-300 s (issue 14, defect 2)
+# line: 7
+# key: time_step.fixed
+# message: about 1e+294 steps to end_time 1e-06 s (step 1e-300 s at the start), more than time_step.max_steps = 1e+08
+end_time: 1.0e-6
+time_step:
+  fixed: 1.0e-300
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: box
+      size: [0.01, 0.01, 0.04]
+      cells: [1, 1, 4]
+      origin: [0, 0, 1.0e-7]
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7

@@ -1,0 +1,32 @@
+# bad input: a node block declaring 1e15 nodes (issue 14, defect 3)
+# line: 18
+# key: bodies.0.mesh
+# message: huge_count.msh:5: 1000000000000000 nodes cannot fit in the rest of the file (truncated file?)
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      file: meshes/huge_count.msh
+    element: hex8
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7

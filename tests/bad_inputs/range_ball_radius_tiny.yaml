@@ -1,0 +1,46 @@
+# bad input: rigid ball radius 1e-300 (issue 14, defect 9)
+# line: 34
+# key: bodies.1.shape.sphere.radius
+# message: must be in [1e-09, 1e+06] m (from 1 nm to 1000 km), got 1.0e-300
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+  steel:
+    model: rigid
+    density: 7800
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: box
+      size: [0.01, 0.01, 0.04]
+      cells: [1, 1, 4]
+      origin: [0, 0, 1.0e-7]
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: ball
+    type: rigid
+    material: steel
+    shape:
+      sphere:
+        center: [0.5, 0, 0.5]
+        radius: 1.0e-300
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7

@@ -1,0 +1,36 @@
+# bad input: a cylinder of radius 2000 km (issue 14, defect 9)
+# line: 20
+# key: bodies.0.mesh.radius
+# message: must be in [1e-09, 1e+06] m (from 1 nm to 1000 km), got 2.0e6
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: cylinder
+      radius: 2.0e6
+      length: 0.04
+      cells: {radial: 2, axial: 4}
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7

@@ -1,0 +1,37 @@
+# bad input: gravity -1e300 (issue 14, defect 9)
+# line: 34
+# key: gravity
+# message: magnitude must be in [0, 1e+08] m/s^2 (up to 1e7 g), got 1e+300
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: box
+      size: [0.01, 0.01, 0.04]
+      cells: [1, 1, 4]
+      origin: [0, 0, 1.0e-7]
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+gravity: [0, 0, -1.0e300]
+output:
+  frames: 2
+  history_interval: 1.0e-7

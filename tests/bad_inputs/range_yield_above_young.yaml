@@ -1,0 +1,37 @@
+# bad input: a yield stress above young (issue 14, defect 9)
+# line: 11
+# key: materials.al.yield
+# message: must be at most young (7e+10 Pa; a yield strain above 1 is not a solid's), got 1.0e11
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: j2_plasticity
+    yield: 1.0e11
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: box
+      size: [0.01, 0.01, 0.04]
+      cells: [1, 1, 4]
+      origin: [0, 0, 1.0e-7]
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7

@@ -1,0 +1,32 @@
+# bad input: a legacy .vtk cut inside its points (issue 14, defect 12)
+# line: 18
+# key: bodies.0.mesh
+# message: truncated.vtk: the file holds no cells (VTK: Error reading ascii data. Possible mismatch of datasize with declaration.)
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      file: meshes/truncated.vtk
+    element: hex8
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7

@@ -1,0 +1,32 @@
+# bad input: a legacy .vtk of one wedge (unsupported)
+# line: 18
+# key: bodies.0.mesh
+# message: wedge.vtk: 1 cell of VTK type 13 (vtkWedge) is not supported; supported: hex8, quad4, tet4, tri3
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      file: meshes/wedge.vtk
+    element: hex8
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+output:
+  frames: 2
+  history_interval: 1.0e-7
