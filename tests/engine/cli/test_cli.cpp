@@ -450,7 +450,9 @@ TEST(CliCheck, DescribesBarAndWritesNothing) {
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(stable step [0-9.eE+-]+ s \(element \d+ of body 'bar')")))
       << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(memory about [0-9.]+ MiB)"))) << r.out;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(wall time\s+at least about ([0-9.eE+-]+) s)"))) << r.out;
+  ASSERT_TRUE(
+      std::regex_search(r.out, m, std::regex(R"(wall time\s+at least about ([0-9.eE+-]+) s)")))
+      << r.out;
   EXPECT_GT(std::stod(m[1]), 0.0);
 }
 
