@@ -31,6 +31,9 @@ endfunction()
 
 add_subdirectory(materials)
 add_subdirectory(engine)
+# Every input the fuzzers found, replayed (tests/fuzz/README.md).
+impact_add_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp impact_mesh)
+target_compile_definitions(test_fuzz_regressions PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(broadphase)
 # The bad-input corpus (bad_inputs/run_bad_inputs.py says the format): every
 # case through the real impact binary, check and run: exit 2, file, line and
