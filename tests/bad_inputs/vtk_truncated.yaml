@@ -1,7 +1,7 @@
 # bad input: a legacy .vtk cut inside its points (issue 14, defect 12)
 # line: 18
 # key: bodies.0.mesh
-# message: truncated.vtk: the file holds no cells (VTK: Error reading ascii data. Possible mismatch of datasize with declaration.)
+# message: truncated.vtk: the file holds no cells
 end_time: 1.0e-6
 time_step:
   cfl: 0.9
