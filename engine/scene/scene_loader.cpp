@@ -48,13 +48,13 @@ void SceneReader::read(const Value& root_value) {
   if (auto v = root.find("thickness")) {
     if (s_.dimension != Dimension::plane_strain)
       v->fail("only for dimension: plane_strain (this scene is " + dimension_name() + ")");
-    s_.thickness = v->positive();
+    s_.thickness = v->in(ranges::kLength);
   }
   s_.end_time = root.get("end_time").positive();
   read_time_step(root);
   read_bulk_viscosity(root);
   if (auto v = root.find("gravity")) {
-    s_.gravity = vector(*v);
+    s_.gravity = bounded_vector(*v, ranges::kGravity);
     if (s_.dimension == Dimension::axisymmetric && s_.gravity.x() != 0)
       v->fail("in an axisymmetric scene gravity is along the axis: [0, gy]");
   }
@@ -94,6 +94,24 @@ Vec3 SceneReader::vector(const Value& v) const {
     v.items()[2].fail("must be 0 in a " + dimension_name() +
                       " scene (z is out of the plane), got " + v.items()[2].scalar());
   return {x[0], x[1], n == 3 ? x[2] : 0.0};
+}
+
+Vec3 SceneReader::position(const Value& v) const {
+  const Vec3 x = vector(v);
+  for (int i = 0; i < (planar() ? 2 : 3); ++i)
+    if (!ranges::kCoordinate.contains(x[i]))
+      v.items()[static_cast<std::size_t>(i)].fail("must be in " + ranges::kCoordinate.text() +
+                                                  ", got " +
+                                                  v.items()[static_cast<std::size_t>(i)].scalar());
+  return x;
+}
+
+Vec3 SceneReader::bounded_vector(const Value& v, const ranges::Range& range) const {
+  const Vec3 x = vector(v);
+  // The norm of finite components can still overflow (1e300 each): inf fails too.
+  if (!(x.stableNorm() <= range.hi))
+    v.fail("magnitude must be in " + range.text() + ", got " + number_text(x.stableNorm()));
+  return x;
 }
 
 Vec3 SceneReader::unit_vector(const Value& v) const {
@@ -182,23 +200,45 @@ void SceneReader::read_bulk_viscosity(const Map& root) {
   const auto v = root.find("bulk_viscosity");
   if (!v) return;
   const Map m(*v, {"linear", "quadratic"});
-  if (auto x = m.find("linear")) q.linear = x->non_negative();
-  if (auto x = m.find("quadratic")) q.quadratic = x->non_negative();
+  if (auto x = m.find("linear")) q.linear = x->in(ranges::kBulkLinear);
+  if (auto x = m.find("quadratic")) q.quadratic = x->in(ranges::kBulkQuadratic);
 }
 
 }  // namespace scene_reader
 
 namespace {
 
+// The most bytes read from a scene file: the demos' largest scene is 3 KB
+// and a scene with long point lists a few hundred; 16 MiB is far past any
+// scene (meshes go in mesh files), and `impact check /dev/zero` ends at once.
+constexpr std::streamsize kMaxSceneBytes = 16 << 20;
+
 std::string read_file(const std::string& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw SceneError(path + ": cannot open scene file");
+  // A device (/dev/zero, a terminal) or a socket is not a scene; a pipe is
+  // read (`impact check <(...)`), up to the cap below.
+  if (fs::exists(st) && !fs::is_regular_file(st) && !fs::is_fifo(st))
+    throw SceneError(path + ": not a regular file (" +
+                     (fs::is_character_file(st) ? std::string("a character device")
+                      : fs::is_block_file(st)   ? std::string("a block device")
+                                                : std::string("a socket or special file")) +
+                     "); a scene is a YAML file");
   std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec))
-    throw SceneError(path + ": cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!in) throw SceneError(path + ": cannot open scene file");
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk), in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (static_cast<std::streamsize>(text.size()) > kMaxSceneBytes)
+      throw SceneError(path + ": larger than " + std::to_string(kMaxSceneBytes >> 20) +
+                       " MiB, not a scene file (a scene is a few KB of YAML; meshes go in mesh "
+                       "files: mesh.file)");
+  }
   if (in.bad()) throw SceneError(path + ": cannot read scene file");
-  return text.str();
+  return text;
 }
 
 }  // namespace

@@ -165,6 +165,13 @@ std::string did_you_mean(std::string_view word, const Names& known) {
   return " (did you mean '" + std::string(best) + "'?)";
 }
 
+std::string Range::text() const {
+  std::ostringstream s;
+  s << (lo_open ? "(" : "[") << lo << ", " << hi << "]" << (*unit ? " " : "") << unit;
+  if (*what) s << " (" << what << ")";
+  return s.str();
+}
+
 // ---------------------------------------------------------------- overrides
 
 std::vector<SetOrigin> apply_overrides(YAML::Node root, const std::vector<std::string>& overrides) {
@@ -308,6 +315,12 @@ double Value::positive() const {
 double Value::non_negative() const {
   const double v = number();
   if (!(v >= 0)) fail("must be >= 0, got " + scalar());
+  return v;
+}
+
+double Value::in(const Range& range) const {
+  const double v = number();
+  if (!range.contains(v)) fail("must be in " + range.text() + ", got " + scalar());
   return v;
 }
 
