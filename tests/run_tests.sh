@@ -22,13 +22,24 @@ if [ "${IMPACT_SKIP_ASAN:-0}" != "1" ]; then
   cmake --build --preset asan -j "$jobs"
   ctest --preset asan -j "$jobs" -LE verification "$@"
 fi
-# The tests that run the engine on several threads (determinism across
-# thread counts, checkpoints, the parallel element and contact passes).
-tsan_tests=(test_run test_checkpoint test_internal_forces test_surface_candidates)
+# Under ThreadSanitizer, the cases that run the engine on several threads
+# (TSan makes them 10-30 times slower, so the quick ones): determinism
+# across thread counts, a resumed run with body contact, the parallel
+# element pass and the contact candidates. EXECUTABLE:GTEST_FILTER.
+tsan_cases=("test_run:Run.HistoryIsBitwiseIdenticalForOneAndTwoThreads"
+            "test_checkpoint:Checkpoint.TwoBodiesMortarAndPlasticity"
+            "test_internal_forces:*" "test_surface_candidates:*")
 if [ "${IMPACT_SKIP_TSAN:-0}" != "1" ]; then
   cmake --preset tsan -DIMPACT_WERROR=ON >/dev/null
-  cmake --build --preset tsan -j "$jobs" --target "${tsan_tests[@]}"
-  ctest --preset tsan -j "$jobs" -R "^($(IFS='|'; echo "${tsan_tests[*]}"))\$" "$@"
+  cmake --build --preset tsan -j "$jobs" --target test_run test_checkpoint test_internal_forces \
+    test_surface_candidates
+  supp="$PWD/tests/tsan.supp"
+  for c in "${tsan_cases[@]}"; do
+    echo "tsan: ${c%%:*} --gtest_filter=${c#*:}"
+    (cd build/tsan/tests/engine &&
+      TSAN_OPTIONS="suppressions=$supp halt_on_error=1 report_signal_unsafe=0" \
+        "./${c%%:*}" --gtest_filter="${c#*:}" --gtest_brief=1)
+  done
 fi
 if [ "${IMPACT_SKIP_FUZZ:-0}" != "1" ]; then
   ./tests/fuzz/run_fuzzers.sh

@@ -18,8 +18,13 @@ if [ -n "${FUZZ_SECONDS:-}" ]; then
 else
   budget=(-runs="${FUZZ_RUNS:-6000}" -seed=1); what="${FUZZ_RUNS:-6000} inputs, seed 1"
 fi
+# FUZZ_TARGETS: which to run. By default our own parsers, the scene loader
+# and the Gmsh reader; fuzz_vtk and fuzz_vtu reach VTK's readers only
+# through the child process read_vtk forks (tests/fuzz/README.md "Open"),
+# slowly, and are run by hand.
+read -r -a targets <<<"${FUZZ_TARGETS:-scene msh}"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "$(nproc)" >/dev/null
+cmake --build build/fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null
 root=build/fuzz
 rm -rf "$root/corpus" "$root/findings"
 seed() {  # seed TARGET FILES...: copies the files that exist into its corpus
@@ -53,11 +58,6 @@ run() {
   fi
   return $rc
 }
-# FUZZ_TARGETS: which to run. By default our own parsers, the scene loader
-# and the Gmsh reader; fuzz_vtk and fuzz_vtu fuzz VTK 9.1's readers, which
-# still crash on some malformed files behind our checks (tests/fuzz/README.md
-# "Open"), so they are run by hand until the VTK read is isolated.
-read -r -a targets <<<"${FUZZ_TARGETS:-scene msh}"
 status=0
 for ((k = 0; k < ${#targets[@]}; k += 2)); do
   run "${targets[k]}" & a=$!
