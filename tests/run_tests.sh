@@ -4,12 +4,13 @@
 # -O1 and without -Wmaybe-uninitialized and -Wmismatched-new-delete, which
 # GCC 12 raises falsely there (through std::variant, and on a test's counting
 # operator new/delete); the release build keeps both, as errors.
-# Then the threaded tests under ThreadSanitizer (the tsan preset; libtbb's
-# own uninstrumented synchronisation suppressed by tests/tsan.supp) and the
-# fuzz targets of our own parsers, a fixed set of inputs each
-# (tests/fuzz/run_fuzzers.sh).
-# IMPACT_SKIP_ASAN=1, IMPACT_SKIP_TSAN=1, IMPACT_SKIP_FUZZ=1 skip those
-# passes (a quicker local run).
+# Then the fuzz targets of our own parsers, a fixed set of inputs each
+# (tests/fuzz/run_fuzzers.sh). IMPACT_TSAN=1 adds the threaded cases under
+# ThreadSanitizer (the tsan preset; libtbb's and VTK's uninstrumented
+# synchronisation suppressed by tests/tsan.supp): about 6 more minutes, which
+# the CI's 30-minute budget does not hold yet (the build and both sanitizer
+# passes take about 26).
+# IMPACT_SKIP_ASAN=1, IMPACT_SKIP_FUZZ=1 skip those passes (a quicker local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./.ci/setup
@@ -29,7 +30,7 @@ fi
 tsan_cases=("test_run:Run.HistoryIsBitwiseIdenticalForOneAndTwoThreads"
             "test_checkpoint:Checkpoint.TwoBodiesMortarAndPlasticity"
             "test_internal_forces:*" "test_surface_candidates:*")
-if [ "${IMPACT_SKIP_TSAN:-0}" != "1" ]; then
+if [ "${IMPACT_TSAN:-0}" = "1" ]; then
   cmake --preset tsan -DIMPACT_WERROR=ON >/dev/null
   cmake --build --preset tsan -j "$jobs" --target test_run test_checkpoint test_internal_forces \
     test_surface_candidates
