@@ -556,6 +556,9 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
       err << "  " << StepProfile::kNames[k] << std::string(26 - std::strlen(StepProfile::kNames[k]), ' ')
           << fmt(r.profile.seconds[k], 3) << " s  " << fmt(total > 0 ? 100 * r.profile.seconds[k] / total : 0, 3)
           << "%\n";
+    if (r.profile.frame_thread_seconds > 0)
+      err << "  (frames written on their own thread: " << fmt(r.profile.frame_thread_seconds, 3)
+          << " s, beside the steps)\n";
   }
   return 0;
 }

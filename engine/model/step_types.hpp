@@ -96,6 +96,10 @@ struct StepProfile {
       "compute_internal_forces", "apply_loads",    "predict_velocities", "detect_contacts",
       "solve_contacts",          "account_energy", "write_outputs",      "advance_positions"};
   std::array<double, kStages> seconds{};
+  // Frames are written on a thread of their own, overlapping the steps:
+  // its busy time (write_outputs above holds only what the step's thread
+  // spent, filling a frame and waiting for the one before).
+  double frame_thread_seconds = 0;
 };
 
 // What a run reports (summary.json, the CLI's exit status).

@@ -171,13 +171,18 @@ std::string error_code_text(unsigned long code) {
   }
 }
 
-// The temporary file being written (one at a time: outputs are written by
-// the thread that runs the step), for remove_pending_tmp(). The path is
-// copied into a fixed buffer before the flag is raised, so that a signal
-// handler reads a whole path; a path longer than the buffer is not
-// registered (its .tmp could then survive a second signal).
-char g_pending_tmp[4096];
-std::atomic<bool> g_pending{false};
+// The temporary files being written, for remove_pending_tmp(): one slot for
+// the thread that runs the step (history, checkpoints, summary) and one for
+// the frame thread (OutputWriter writes frames on a thread of their own).
+// A path is copied into its slot's buffer before the slot's flag is raised,
+// so that a signal handler reads a whole path; a path longer than the
+// buffer is not registered (its .tmp could then survive a second signal).
+struct TmpSlot {
+  char path[4096];
+  std::atomic<bool> busy{false};     // claimed by a PendingTmp
+  std::atomic<bool> pending{false};  // path holds a whole path
+};
+TmpSlot g_tmp_slots[2];
 static_assert(std::atomic<bool>::is_always_lock_free, "read from a signal handler");
 
 void remove_quietly(const std::string& p) {
@@ -299,15 +304,26 @@ void write_vtu(const std::string& path, const FrameData& frame) {
 }
 
 PendingTmp::PendingTmp(const std::string& tmp) {
-  if (tmp.size() >= sizeof g_pending_tmp) return;
-  std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
-  g_pending.store(true);
+  if (tmp.size() >= sizeof g_tmp_slots[0].path) return;
+  for (TmpSlot& s : g_tmp_slots) {
+    bool expected = false;
+    if (!s.busy.compare_exchange_strong(expected, true)) continue;
+    std::memcpy(s.path, tmp.c_str(), tmp.size() + 1);
+    s.pending.store(true);
+    slot_ = static_cast<int>(&s - g_tmp_slots);
+    return;
+  }
 }
 
-PendingTmp::~PendingTmp() { g_pending.store(false); }
+PendingTmp::~PendingTmp() {
+  if (slot_ < 0) return;
+  g_tmp_slots[slot_].pending.store(false);
+  g_tmp_slots[slot_].busy.store(false);
+}
 
 void remove_pending_tmp() noexcept {
-  if (g_pending.load()) ::unlink(g_pending_tmp);
+  for (TmpSlot& s : g_tmp_slots)
+    if (s.pending.load()) ::unlink(s.path);
 }
 
 void PvdCollection::add(double time, const std::string& file) { add(time, file, 0); }

@@ -86,20 +86,24 @@ class PvdCollection {
 // OutputError naming the path on failure, leaving no .tmp behind.
 void atomic_write_text(const std::string& path, const std::string& content);
 
-// Removes the temporary file that write_vtu or atomic_write_text is writing
-// now, if any: for a signal handler that ends the process at once (a second
-// SIGINT), so that no .tmp survives. Async-signal-safe (one unlink).
+// Removes the temporary files that write_vtu, atomic_write_text or a
+// checkpoint are writing now, if any: for a signal handler that ends the
+// process at once (a second SIGINT), so that no .tmp survives.
+// Async-signal-safe (unlink only).
 void remove_pending_tmp() noexcept;
 
-// Registers `tmp` as the temporary file being written, for
-// remove_pending_tmp(), for its lifetime (one at a time: outputs are
-// written by the thread that runs the step).
+// Registers `tmp` as a temporary file being written, for
+// remove_pending_tmp(), for its lifetime. Two can be registered at once
+// (the step's thread and the frame thread); a third is not registered.
 class PendingTmp {
  public:
   explicit PendingTmp(const std::string& tmp);
   ~PendingTmp();
   PendingTmp(const PendingTmp&) = delete;
   PendingTmp& operator=(const PendingTmp&) = delete;
+
+ private:
+  int slot_ = -1;
 };
 
 }  // namespace impact

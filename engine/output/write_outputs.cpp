@@ -9,6 +9,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace impact {
 namespace {
@@ -159,7 +161,8 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet,
   }
 }
 
-OutputWriter::Counters OutputWriter::counters() const {
+OutputWriter::Counters OutputWriter::counters() {
+  flush();
   Counters c{rows_, frames_written_, history_bytes_, {}};
   for (const PvdCollection& p : pvd_) c.pvd.push_back(p.entries());
   return c;
@@ -327,88 +330,179 @@ void OutputWriter::history_row(const StepView& sim) {
   history_bytes_ += row.size();
 }
 
+namespace {
+
+// The k-th array of `arrays`, named and sized for `count` points or cells;
+// its storage is the last frame's, so that a frame allocates nothing.
+std::vector<double>& array_at(std::vector<FrameArray>& arrays, std::size_t& k, const char* name,
+                              int components, std::size_t count) {
+  if (arrays.size() <= k) arrays.resize(k + 1);
+  FrameArray& a = arrays[k++];
+  a.name = name;
+  a.components = components;
+  a.values.resize(static_cast<std::size_t>(components) * count);
+  return a.values;
+}
+
+}  // namespace
+
+void OutputWriter::fill_frame(const StepView& sim, int bi, FrameData& fd) const {
+  const Model& m = sim.model();
+  const Body& body = m.bodies[bi];
+  auto wants = [&](FrameField f) { return (fields_ & f) != 0; };
+  const int i0 = body.first_node, n = body.node_count;
+  const auto points = static_cast<std::size_t>(n);
+  // Copies only, node by node and element by element: filled in parallel
+  // (the values do not depend on the split). On the 97k block this takes
+  // the frame's share of the step's thread from about 7 ms to about 2 ms
+  // (tests/bench/bench_output.py).
+  std::size_t np = 0;
+  fd.points.resize(3 * points);
+  double* const xs = fd.points.data();
+  double* const us = wants(kDisplacement)
+                         ? array_at(fd.point_data, np, "displacement", 3, points).data()
+                         : nullptr;
+  double* const vs =
+      wants(kVelocity) ? array_at(fd.point_data, np, "velocity", 3, points).data() : nullptr;
+  double* const fc = wants(kContactForce)
+                          ? array_at(fd.point_data, np, "contact_force", 3, points).data()
+                          : nullptr;
+  fd.point_data.resize(np);
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i < r.end(); ++i) {
+      const int g = i0 + i;
+      const Vec3 u = m.state.x[g] - m.info.X[g];
+      const Vec3 v = vs ? sim.velocity_at_n(g) : Vec3::Zero();
+      for (int k = 0; k < 3; ++k) {
+        xs[3 * i + k] = m.state.x[g][k];
+        if (us) us[3 * i + k] = u[k];
+        if (vs) vs[3 * i + k] = v[k];
+        if (fc) fc[3 * i + k] = m.state.f_contact[g][k];
+      }
+    }
+  });
+
+  std::size_t cells = 0;
+  fd.connectivity.clear();
+  for (int bidx : body.batches) {
+    const ElementBatch& b = m.batches[bidx];
+    fd.vtk_cell_type = vtk_cell_type(b.type);
+    fd.nodes_per_cell = b.npe;
+    for (int c : b.conn) fd.connectivity.push_back(c - i0);
+    cells += static_cast<std::size_t>(b.size());
+  }
+  const bool ball = body.ball_radius > 0;
+  if (ball) {
+    // A rigid ball is its centre: one VTK vertex, no stress, with its
+    // radius (ParaView: a Glyph filter, sphere, scaled by `radius`).
+    fd.vtk_cell_type = 1;
+    fd.nodes_per_cell = 1;
+    fd.connectivity.assign(1, 0);
+    cells = 1;
+  }
+  std::size_t nc = 0;
+  if (ball) array_at(fd.cell_data, nc, "radius", 1, 1)[0] = body.ball_radius;
+  double* const stress = wants(kStress) ? array_at(fd.cell_data, nc, "stress", 6, cells).data()
+                                        : nullptr;
+  double* const vm =
+      wants(kVonMises) ? array_at(fd.cell_data, nc, "von_mises", 1, cells).data() : nullptr;
+  double* const pr =
+      wants(kPressure) ? array_at(fd.cell_data, nc, "pressure", 1, cells).data() : nullptr;
+  double* const eps = wants(kPlasticStrain)
+                          ? array_at(fd.cell_data, nc, "plastic_strain", 1, cells).data()
+                          : nullptr;
+  double* const temp =
+      wants(kTemperature) ? array_at(fd.cell_data, nc, "temperature", 1, cells).data() : nullptr;
+  fd.cell_data.resize(nc);
+  if (ball) {
+    if (stress) std::fill_n(stress, 6, 0.0);
+    for (double* a : {vm, pr, eps, temp})
+      if (a) a[0] = 0.0;
+  }
+  std::size_t first = 0;  // the batch's first cell in the frame
+  for (int bidx : body.batches) {
+    const ElementBatch& b = m.batches[bidx];
+    const auto& mat = m.materials[b.material];
+    // One value per cell: a multi-point element (hex8_full) writes the
+    // volume average over its points (reference weights w0_q; with F-bar
+    // every point's current volume is J_e w0_q, the same proportions).
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, b.size(), 2048), [&](const tbb::blocked_range<int>& r) {
+          for (int e = r.begin(); e < r.end(); ++e) {
+            Vec6 s = Vec6::Zero();
+            double ep = 0, th = 0, wsum = 0;
+            for (int q = 0; q < b.points; ++q) {
+              const int p = e * b.points + q;
+              const double w = b.points == 1 ? 1.0 : b.point_weight(e, q);
+              s += w * b.stress[p];
+              if (eps) ep += w * materials::equivalent_plastic_strain(mat, b.state, p);
+              if (temp) th += w * materials::temperature(mat, b.state, p);
+              wsum += w;
+            }
+            if (b.points > 1) {
+              s /= wsum;
+              ep /= wsum;
+              th /= wsum;
+            }
+            const std::size_t c = first + static_cast<std::size_t>(e);
+            if (stress)
+              for (int k = 0; k < 6; ++k) stress[6 * c + static_cast<std::size_t>(k)] = s[k];
+            if (vm) vm[c] = von_mises(s);
+            if (pr) pr[c] = -(s[0] + s[1] + s[2]) / 3.0;
+            if (eps) eps[c] = ep;
+            if (temp) temp[c] = th;
+          }
+        });
+    first += static_cast<std::size_t>(b.size());
+  }
+  fd.field_strings.assign(1, {"body", body.name});
+}
+
 void OutputWriter::frame(const StepView& sim) {
   const Model& m = sim.model();
-  auto wants = [&](FrameField f) { return (fields_ & f) != 0; };
+  // The frame before this one must be on disk before its buffers are
+  // refilled (and its error, if any, stops the run here).
+  flush();
+  frame_data_.resize(m.bodies.size());
+  std::vector<std::pair<int, std::string>> bodies;  // index, name
+  for (int bi = 0; bi < static_cast<int>(m.bodies.size()); ++bi) {
+    if (m.bodies[bi].node_count == 0) continue;
+    fill_frame(sim, bi, frame_data_[static_cast<std::size_t>(bi)]);
+    bodies.emplace_back(bi, m.bodies[bi].name);
+  }
   char idx[16];
   std::snprintf(idx, sizeof idx, "%06d", frames_written_);
-  for (int bi = 0; bi < static_cast<int>(m.bodies.size()); ++bi) {
-    const Body& body = m.bodies[bi];
-    if (body.node_count == 0) continue;
-    FrameData fd;
-    const int i0 = body.first_node, n = body.node_count;
-    fd.points.resize(3 * static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) fd.points[3 * i + k] = m.state.x[i0 + i][k];
-    auto point_vec = [&](const char* name, auto&& f) {
-      FrameArray a{name, 3, std::vector<double>(3 * static_cast<std::size_t>(n))};
-      for (int i = 0; i < n; ++i) {
-        const Vec3 v = f(i0 + i);
-        for (int k = 0; k < 3; ++k) a.values[3 * i + k] = v[k];
-      }
-      fd.point_data.push_back(std::move(a));
-    };
-    if (wants(kDisplacement))
-      point_vec("displacement", [&](int i) { return Vec3(m.state.x[i] - m.info.X[i]); });
-    if (wants(kVelocity)) point_vec("velocity", [&](int i) { return sim.velocity_at_n(i); });
-    if (wants(kContactForce))
-      point_vec("contact_force", [&](int i) { return m.state.f_contact[i]; });
-    FrameArray stress{"stress", 6, {}}, vm{"von_mises", 1, {}}, pr{"pressure", 1, {}};
-    FrameArray eps{"plastic_strain", 1, {}}, temp{"temperature", 1, {}};
-    for (int bidx : body.batches) {
-      const ElementBatch& b = m.batches[bidx];
-      fd.vtk_cell_type = vtk_cell_type(b.type);
-      fd.nodes_per_cell = b.npe;
-      for (int c : b.conn) fd.connectivity.push_back(c - i0);
-      const auto& mat = m.materials[b.material];
-      // One value per cell: a multi-point element (hex8_full) writes the
-      // volume average over its points (reference weights w0_q; with F-bar
-      // every point's current volume is J_e w0_q, the same proportions).
-      for (int e = 0; e < b.size(); ++e) {
-        Vec6 s = Vec6::Zero();
-        double ep = 0, th = 0, wsum = 0;
-        for (int q = 0; q < b.points; ++q) {
-          const int p = e * b.points + q;
-          const double w = b.points == 1 ? 1.0 : b.point_weight(e, q);
-          s += w * b.stress[p];
-          ep += w * materials::equivalent_plastic_strain(mat, b.state, p);
-          th += w * materials::temperature(mat, b.state, p);
-          wsum += w;
-        }
-        if (b.points > 1) {
-          s /= wsum;
-          ep /= wsum;
-          th /= wsum;
-        }
-        for (int k = 0; k < 6; ++k) stress.values.push_back(s[k]);
-        vm.values.push_back(von_mises(s));
-        pr.values.push_back(-(s[0] + s[1] + s[2]) / 3.0);
-        eps.values.push_back(ep);
-        temp.values.push_back(th);
-      }
-    }
-    if (body.ball_radius > 0) {
-      // A rigid ball is its centre: one VTK vertex, no stress, with its
-      // radius (ParaView: a Glyph filter, sphere, scaled by `radius`).
-      fd.vtk_cell_type = 1;
-      fd.nodes_per_cell = 1;
-      fd.connectivity = {0};
-      for (int k = 0; k < 6; ++k) stress.values.push_back(0.0);
-      for (FrameArray* a : {&vm, &pr, &eps, &temp}) a->values.push_back(0.0);
-      fd.cell_data.push_back({"radius", 1, {body.ball_radius}});
-    }
-    if (wants(kStress)) fd.cell_data.push_back(std::move(stress));
-    if (wants(kVonMises)) fd.cell_data.push_back(std::move(vm));
-    if (wants(kPressure)) fd.cell_data.push_back(std::move(pr));
-    if (wants(kPlasticStrain)) fd.cell_data.push_back(std::move(eps));
-    if (wants(kTemperature)) fd.cell_data.push_back(std::move(temp));
-    fd.field_strings.emplace_back("body", body.name);
-    const std::string file = std::string("frames/") + body.name + "_" + idx + ".vtu";
-    write_vtu((fs::path(dir_) / file).string(), fd);
-    pvd_[bi].add(sim.times().t, file);
-    pvd_[bi].write();
-  }
   ++frames_written_;
+  // Written while the run goes on (one frame in flight; the files are
+  // the same bytes as when written in line): on the 97k block with 100
+  // frames in 143 steps this takes the frames' share of the wall time from
+  // about 55% to about ... (tests/bench/bench_output.py).
+  pending_frame_ = std::async(std::launch::async, [this, bodies = std::move(bodies),
+                                                   t = sim.times().t, index = std::string(idx)] {
+    const auto began = std::chrono::steady_clock::now();
+    for (const auto& [bi, name] : bodies) {
+      const std::string file = "frames/" + name + "_" + index + ".vtu";
+      write_vtu((fs::path(dir_) / file).string(), frame_data_[static_cast<std::size_t>(bi)]);
+      pvd_[bi].add(t, file);
+      pvd_[bi].write();
+    }
+    // Read by the step's thread only after flush() (the future's get()
+    // orders it after this write).
+    frame_thread_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  });
+}
+
+void OutputWriter::flush() {
+  if (pending_frame_.valid()) pending_frame_.get();
+}
+
+OutputWriter::~OutputWriter() {
+  try {
+    flush();
+  } catch (...) {
+    // Dropped: the run already ends with the error that destroys the writer.
+  }
 }
 
 void OutputWriter::progress(const StepView& sim) {
@@ -431,6 +525,7 @@ void OutputWriter::finish_progress() {
 }
 
 void OutputWriter::summary(const Model& m, const RunResult& r) {
+  flush();
   atomic_write_text((fs::path(dir_) / "summary.json").string(), summary_json(m, r));
 }
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +49,8 @@ class OutputWriter {
     void save(ByteSink& out) const;
     static Counters load(ByteSource& in, std::size_t bodies);
   };
-  Counters counters() const;
+  // Waits for the frame being written (flush()), then the counters.
+  Counters counters();
   // A run resumed from a checkpoint into DIR: takes the lock, keeps what the
   // interrupted run wrote up to the checkpoint and removes what it wrote
   // after (history.csv cut back to its length then, later frames,
@@ -68,14 +70,28 @@ class OutputWriter {
   // the frame at t^n that write() did not just write (a frame only while
   // the run has frames left to write).
   void write_last(const StepView& sim);
+  // Waits until the frame being written on the frame thread is on disk
+  // with its .pvd; throws the OutputError that writing it raised, if any.
+  // Before a checkpoint, the summary and the end of a run.
+  void flush();
+  // Writes summary.json, after flush().
   void summary(const Model& m, const RunResult& r);
   void finish_progress();
+  // Waits for the frame in flight; an error it raised is dropped (the run
+  // is already ending with another one).
+  ~OutputWriter();
+  OutputWriter(const OutputWriter&) = delete;
+  OutputWriter& operator=(const OutputWriter&) = delete;
 
   const std::string& dir() const { return dir_; }
+  // The time the frame thread spent writing frames so far (after flush():
+  // the frame in flight not counted before).
+  double frame_thread_seconds() const { return frame_thread_seconds_; }
 
  private:
   void history_row(const StepView& sim);
   void frame(const StepView& sim);
+  void fill_frame(const StepView& sim, int body, FrameData& fd) const;
   void progress(const StepView& sim);
 
   std::string dir_;
@@ -95,6 +111,14 @@ class OutputWriter {
                      // bit each (write_outputs.cpp)
   std::chrono::steady_clock::time_point start_, last_progress_;
   bool progress_shown_ = false;
+  // Frames: filled on the step's thread into frame_data_ (one per body,
+  // kept between frames so that a frame allocates nothing), then written
+  // with their .pvd by a thread of their own while the run goes on; the
+  // next frame waits for it (pending_frame_, declared last: destroyed
+  // first).
+  std::vector<FrameData> frame_data_;
+  double frame_thread_seconds_ = 0;
+  std::future<void> pending_frame_;
 };
 
 // The history header columns of a model (SCENE.md "Outputs").

@@ -346,6 +346,7 @@ RunResult Simulation::run() {
     }
     while (step()) {
     }
+    if (writer_) writer_->flush();  // the last frame on disk, or its error
   } catch (const OutputError& e) {
     output_failed(e);
   }
@@ -355,6 +356,12 @@ RunResult Simulation::run() {
   if (!std::isfinite(result_.dt_min)) result_.dt_min = 0;
   if (writer_) {
     writer_->finish_progress();
+    try {
+      writer_->flush();  // after an error elsewhere: the frame in flight ends first
+    } catch (const OutputError& e) {
+      if (result_.exit_code != 4) output_failed(e);
+    }
+    result_.profile.frame_thread_seconds = writer_->frame_thread_seconds();
     try {
       writer_->summary(model_, result_);
       result_.summary_written = true;
