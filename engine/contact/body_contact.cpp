@@ -1,4 +1,5 @@
 #include "contact/body_contact.hpp"
+#include "model/parallel_region.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -242,10 +243,13 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     auto& parts = parts_;
     if (parts.size() < slices) parts.resize(slices);
     if (slice_scratch_.size() < slices) slice_scratch_.resize(slices);
-    tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
-      search_->find_slice(bp, margin_, i * kSlice, std::min(n_slaves, (i + 1) * kSlice), parts[i],
-                          slice_scratch_[i]);
-    });
+    {
+      const ParallelRegion timed;  // model/parallel_region.hpp
+      tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
+        search_->find_slice(bp, margin_, i * kSlice, std::min(n_slaves, (i + 1) * kSlice), parts[i],
+                            slice_scratch_[i]);
+      });
+    }
     auto& cands = cands_;
     cands.clear();
     for (std::size_t i = 0; i < slices; ++i)
@@ -278,66 +282,69 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     // Per node (in parallel, each writing its own slot), the facet with the
     // nearest closest point (an interior projection preferred), if its
     // predicted gap closes.
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
-          for (int g = r.begin(); g < r.end(); ++g) {
-            const std::size_t k0 = group[g], k1 = group[g + 1];
-            const int node = sb.first_node + cands[k0].slave_node;
-            const auto& c = m.info.constraint[node];
-            if (c[0] && c[1] && c[2]) continue;
-            ContactPoint& best = best_[g];
-            double best_dist = std::numeric_limits<double>::infinity();
-            bool best_inside = false, found = false;
-            for (std::size_t k = k0; k < k1; ++k) {
-              const auto& f = surf.facets[cands[k].master_facet];
-              const int nf = broadphase::facet_size(f);
-              Vec3 corners[4];
-              for (int i = 0; i < nf; ++i) corners[i] = s.x[mb.first_node + f[i]];
-              ClosestPoint cp = closest_point(s.x[node], std::span<const Vec3>(corners, nf));
-              // A slave (almost) on an edge or a corner of the facet, or right
-              // above or below one (within kBeside of the margin sideways), as
-              // on matching meshes where nodes meet nodes: the direction from
-              // the closest point is round-off; take the facet's normal there.
-              if (!cp.inside) {
-                const Vec3 nf_dir = facet_normal(corners, nf);
-                const Vec3 d = s.x[node] - cp.point;
-                if (d.norm() < kCoincident * margin_ ||
-                    (d - d.dot(nf_dir) * nf_dir).norm() < kBeside * margin_) {
-                  cp.normal = nf_dir;
-                  cp.gap = d.dot(nf_dir);
-                  cp.inside = true;
+    {
+      const ParallelRegion timed;  // model/parallel_region.hpp
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
+            for (int g = r.begin(); g < r.end(); ++g) {
+              const std::size_t k0 = group[g], k1 = group[g + 1];
+              const int node = sb.first_node + cands[k0].slave_node;
+              const auto& c = m.info.constraint[node];
+              if (c[0] && c[1] && c[2]) continue;
+              ContactPoint& best = best_[g];
+              double best_dist = std::numeric_limits<double>::infinity();
+              bool best_inside = false, found = false;
+              for (std::size_t k = k0; k < k1; ++k) {
+                const auto& f = surf.facets[cands[k].master_facet];
+                const int nf = broadphase::facet_size(f);
+                Vec3 corners[4];
+                for (int i = 0; i < nf; ++i) corners[i] = s.x[mb.first_node + f[i]];
+                ClosestPoint cp = closest_point(s.x[node], std::span<const Vec3>(corners, nf));
+                // A slave (almost) on an edge or a corner of the facet, or right
+                // above or below one (within kBeside of the margin sideways), as
+                // on matching meshes where nodes meet nodes: the direction from
+                // the closest point is round-off; take the facet's normal there.
+                if (!cp.inside) {
+                  const Vec3 nf_dir = facet_normal(corners, nf);
+                  const Vec3 d = s.x[node] - cp.point;
+                  if (d.norm() < kCoincident * margin_ ||
+                      (d - d.dot(nf_dir) * nf_dir).norm() < kBeside * margin_) {
+                    cp.normal = nf_dir;
+                    cp.gap = d.dot(nf_dir);
+                    cp.inside = true;
+                  }
+                }
+                if (cp.gap < -depth_limit_ || covered(f, nf, cp)) continue;
+                if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals)) continue;
+                // A facet the node's own surface does not face (their normals not
+                // opposed, e.g. the side of the other body's corner that a corner
+                // node touches) is not its contact.
+                if (cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing) continue;
+                const double dist = (s.x[node] - cp.point).norm();
+                const bool better =
+                    (cp.inside && !best_inside) || (cp.inside == best_inside && dist < best_dist);
+                if (!better) continue;
+                best_inside = cp.inside;
+                best_dist = dist;
+                found = true;
+                best = ContactPoint{};
+                best.pair = pd.pair;
+                best.node = node;
+                best.normal = cp.normal;
+                best.gap = cp.gap;
+                best.masters = nf;
+                for (int i = 0; i < nf; ++i) {
+                  best.master_node[i] = mb.first_node + f[i];
+                  best.N[i] = cp.N[i];
                 }
               }
-              if (cp.gap < -depth_limit_ || covered(f, nf, cp)) continue;
-              if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals)) continue;
-              // A facet the node's own surface does not face (their normals not
-              // opposed, e.g. the side of the other body's corner that a corner
-              // node touches) is not its contact.
-              if (cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing) continue;
-              const double dist = (s.x[node] - cp.point).norm();
-              const bool better =
-                  (cp.inside && !best_inside) || (cp.inside == best_inside && dist < best_dist);
-              if (!better) continue;
-              best_inside = cp.inside;
-              best_dist = dist;
-              found = true;
-              best = ContactPoint{};
-              best.pair = pd.pair;
-              best.node = node;
-              best.normal = cp.normal;
-              best.gap = cp.gap;
-              best.masters = nf;
-              for (int i = 0; i < nf; ++i) {
-                best.master_node[i] = mb.first_node + f[i];
-                best.N[i] = cp.N[i];
-              }
+              if (!found) continue;
+              Vec3 u = s.v_star[best.node];
+              for (int i = 0; i < best.masters; ++i) u -= best.N[i] * s.v_star[best.master_node[i]];
+              found_[g] = best.gap + dt * u.dot(best.normal) < 0;
             }
-            if (!found) continue;
-            Vec3 u = s.v_star[best.node];
-            for (int i = 0; i < best.masters; ++i) u -= best.N[i] * s.v_star[best.master_node[i]];
-            found_[g] = best.gap + dt * u.dot(best.normal) < 0;
-          }
-        });
+          });
+    }
     if (!pd.second && pd.slave != pd.master)
       mortar_weights(m, static_cast<int>(&pd - pairs_.data()), cands, group);
     // In node order (deterministic): the first pass marks its slaves in contact.
@@ -406,65 +413,68 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
   const bool radial = m.dimension == Dimension::axisymmetric;
   // Each facet against the candidate master facets of its corners (the
   // cached integrals while they hold).
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, needed.size(), 16),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        MortarScratch& scratch = mortar_.scratch[tbb::this_task_arena::current_thread_index()];
-        std::vector<int>& facets = scratch.facets;
-        std::vector<MortarMaster>& masters = scratch.masters;
-        std::vector<Vec3>& offsets = scratch.offsets;
-        for (std::size_t j = r.begin(); j < r.end(); ++j) {
-          const auto& f = ssurf.facets[needed[j]];
-          const int nf = broadphase::facet_size(f);
-          facets.clear();
-          for (int i = 0; i < nf; ++i) {
-            const int g = group_of[f[i]];
-            if (g < 0) continue;
-            for (std::size_t k = group[g]; k < group[g + 1]; ++k)
-              facets.push_back(cands[k].master_facet);
-          }
-          std::sort(facets.begin(), facets.end());
-          facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
-          Vec3 c[4];
-          corners_of(f, nf, c);
-          offsets.clear();
-          for (int i = 0; i < nf; ++i) offsets.push_back(c[i] - c[0]);
-          for (int mf : facets) {
-            const auto& F = msurf.facets[mf];
-            for (int i = 0; i < broadphase::facet_size(F); ++i)
-              offsets.push_back(s.x[mb.first_node + F[i]] - c[0]);
-          }
-          MortarCache& entry = cache[needed[j]];
-          integrals[j] = &entry.integrals;
-          if (entry.valid && entry.masters == facets && entry.offsets.size() == offsets.size()) {
-            const Vec3& a = areas[needed[j]];
-            const Vec3 n = a.normalized();
-            const double size =
-                nf == 2 ? a.norm() : std::sqrt(a.norm());  // a segment's area vector: its length
-            double slid = 0;
-            for (std::size_t i = 0; i < offsets.size(); ++i) {
-              const Vec3 d = offsets[i] - entry.offsets[i];
-              slid = std::max(slid, (d - d.dot(n) * n).norm());
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, needed.size(), 16),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          MortarScratch& scratch = mortar_.scratch[tbb::this_task_arena::current_thread_index()];
+          std::vector<int>& facets = scratch.facets;
+          std::vector<MortarMaster>& masters = scratch.masters;
+          std::vector<Vec3>& offsets = scratch.offsets;
+          for (std::size_t j = r.begin(); j < r.end(); ++j) {
+            const auto& f = ssurf.facets[needed[j]];
+            const int nf = broadphase::facet_size(f);
+            facets.clear();
+            for (int i = 0; i < nf; ++i) {
+              const int g = group_of[f[i]];
+              if (g < 0) continue;
+              for (std::size_t k = group[g]; k < group[g + 1]; ++k)
+                facets.push_back(cands[k].master_facet);
             }
-            if (slid <= kMortarSlide * size) continue;
-          }
-          masters.clear();
-          for (int mf : facets) {
-            const auto& F = msurf.facets[mf];
-            MortarMaster mm;
-            mm.corners = broadphase::facet_size(F);
-            for (int i = 0; i < mm.corners; ++i) {
-              mm.node[i] = mb.first_node + F[i];
-              mm.x[i] = s.x[mm.node[i]];
+            std::sort(facets.begin(), facets.end());
+            facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
+            Vec3 c[4];
+            corners_of(f, nf, c);
+            offsets.clear();
+            for (int i = 0; i < nf; ++i) offsets.push_back(c[i] - c[0]);
+            for (int mf : facets) {
+              const auto& F = msurf.facets[mf];
+              for (int i = 0; i < broadphase::facet_size(F); ++i)
+                offsets.push_back(s.x[mb.first_node + F[i]] - c[0]);
             }
-            masters.push_back(mm);
+            MortarCache& entry = cache[needed[j]];
+            integrals[j] = &entry.integrals;
+            if (entry.valid && entry.masters == facets && entry.offsets.size() == offsets.size()) {
+              const Vec3& a = areas[needed[j]];
+              const Vec3 n = a.normalized();
+              const double size =
+                  nf == 2 ? a.norm() : std::sqrt(a.norm());  // a segment's area vector: its length
+              double slid = 0;
+              for (std::size_t i = 0; i < offsets.size(); ++i) {
+                const Vec3 d = offsets[i] - entry.offsets[i];
+                slid = std::max(slid, (d - d.dot(n) * n).norm());
+              }
+              if (slid <= kMortarSlide * size) continue;
+            }
+            masters.clear();
+            for (int mf : facets) {
+              const auto& F = msurf.facets[mf];
+              MortarMaster mm;
+              mm.corners = broadphase::facet_size(F);
+              for (int i = 0; i < mm.corners; ++i) {
+                mm.node[i] = mb.first_node + F[i];
+                mm.x[i] = s.x[mm.node[i]];
+              }
+              masters.push_back(mm);
+            }
+            integrate_mortar_facet(std::span<const Vec3>(c, nf), masters, radial, entry.integrals);
+            entry.valid = true;
+            entry.masters = facets;
+            entry.offsets = offsets;
           }
-          integrate_mortar_facet(std::span<const Vec3>(c, nf), masters, radial, entry.integrals);
-          entry.valid = true;
-          entry.masters = facets;
-          entry.offsets = offsets;
-        }
-      });
+        });
+  }
   // Every thread's buffers as large as the largest any thread needed: which
   // thread meets the largest facet depends on timing, so without this a
   // buffer could first grow on any later step (the step allocates nothing
@@ -482,57 +492,60 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
     sc.offsets.reserve(most_offsets);
   }
   // Each active slave's weights: kappa_j = sum_F int psi_s N_j / sum_F int psi_s.
-  tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
-    for (int g = r.begin(); g < r.end(); ++g) {
-      if (!found_[g]) continue;
-      ContactPoint& cp = best_[g];
-      const int ln = cands[group[g]].slave_node;
-      std::array<int, 2 * MortarFacet::kMaxNodes> node;
-      std::array<double, 2 * MortarFacet::kMaxNodes> w;
-      int count = 0, support = 0;
-      double total = 0;
-      bool complete = true;
-      for (int k = start[ln]; k < start[ln + 1] && complete; ++k) {
-        const int fi = around[k];
-        if (!facing(fi, cp.normal)) continue;
-        const MortarFacet& mf = *integrals[slot_of[fi]];
-        complete = mf.complete();
-        ++support;
-        const auto& f = ssurf.facets[fi];
-        int corner = 0;
-        while (f[corner] != ln) ++corner;
-        for (int j = 0; j < mf.count && complete; ++j) {
-          int at = 0;
-          while (at < count && node[at] != mf.node[j]) ++at;
-          if (at == count) {
-            if (count == static_cast<int>(node.size())) {
-              complete = false;
-              break;
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
+      for (int g = r.begin(); g < r.end(); ++g) {
+        if (!found_[g]) continue;
+        ContactPoint& cp = best_[g];
+        const int ln = cands[group[g]].slave_node;
+        std::array<int, 2 * MortarFacet::kMaxNodes> node;
+        std::array<double, 2 * MortarFacet::kMaxNodes> w;
+        int count = 0, support = 0;
+        double total = 0;
+        bool complete = true;
+        for (int k = start[ln]; k < start[ln + 1] && complete; ++k) {
+          const int fi = around[k];
+          if (!facing(fi, cp.normal)) continue;
+          const MortarFacet& mf = *integrals[slot_of[fi]];
+          complete = mf.complete();
+          ++support;
+          const auto& f = ssurf.facets[fi];
+          int corner = 0;
+          while (f[corner] != ln) ++corner;
+          for (int j = 0; j < mf.count && complete; ++j) {
+            int at = 0;
+            while (at < count && node[at] != mf.node[j]) ++at;
+            if (at == count) {
+              if (count == static_cast<int>(node.size())) {
+                complete = false;
+                break;
+              }
+              node[count] = mf.node[j];
+              w[count++] = 0;
             }
-            node[count] = mf.node[j];
-            w[count++] = 0;
+            w[at] += mf.integral[corner][j];
+            total += mf.integral[corner][j];
           }
-          w[at] += mf.integral[corner][j];
-          total += mf.integral[corner][j];
+        }
+        if (!complete || support == 0 || !(total > 0)) continue;
+        int kept = 0;
+        double sum = 0;
+        for (int j = 0; j < count; ++j)
+          if (std::abs(w[j]) > kMortarDrop * total) {
+            node[kept] = node[j];
+            w[kept++] = w[j];
+            sum += w[j];
+          }
+        if (kept == 0 || kept > kMaxMasters) continue;
+        cp.masters = kept;
+        for (int j = 0; j < kept; ++j) {
+          cp.master_node[j] = node[j];
+          cp.N[j] = w[j] / sum;
         }
       }
-      if (!complete || support == 0 || !(total > 0)) continue;
-      int kept = 0;
-      double sum = 0;
-      for (int j = 0; j < count; ++j)
-        if (std::abs(w[j]) > kMortarDrop * total) {
-          node[kept] = node[j];
-          w[kept++] = w[j];
-          sum += w[j];
-        }
-      if (kept == 0 || kept > kMaxMasters) continue;
-      cp.masters = kept;
-      for (int j = 0; j < kept; ++j) {
-        cp.master_node[j] = node[j];
-        cp.N[j] = w[j] / sum;
-      }
-    }
-  });
+    });
+  }
 }
 
 }  // namespace impact

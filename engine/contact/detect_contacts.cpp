@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "contact/contact.hpp"
+#include "model/parallel_region.hpp"
 #include "contact/contact_geometry.hpp"
 
 namespace impact {
@@ -151,18 +152,21 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
     const int n = static_cast<int>(nodes.size());
     ws.surface_points.resize(nodes.size());
     ws.surface_active.resize(nodes.size());
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
-      for (int k = r.begin(); k < r.end(); ++k) {
-        const int i = nodes[k];  // not fully constrained (ContactPair::candidates)
-        SurfacePoint sp = surf.surface.project(s.x[i]);
-        sp.gap -= radius;
-        const Vec3 v =
-            radius > 0 ? ball_point_velocity(m, i, -radius * sp.normal) : Vec3(s.v_star[i]);
-        const double un = (v - surf.velocity).dot(sp.normal);
-        ws.surface_points[k] = sp;
-        ws.surface_active[k] = sp.gap + st.dt_next * un < 0;
-      }
-    });
+    {
+      const ParallelRegion timed;  // model/parallel_region.hpp
+      tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+        for (int k = r.begin(); k < r.end(); ++k) {
+          const int i = nodes[k];  // not fully constrained (ContactPair::candidates)
+          SurfacePoint sp = surf.surface.project(s.x[i]);
+          sp.gap -= radius;
+          const Vec3 v =
+              radius > 0 ? ball_point_velocity(m, i, -radius * sp.normal) : Vec3(s.v_star[i]);
+          const double un = (v - surf.velocity).dot(sp.normal);
+          ws.surface_points[k] = sp;
+          ws.surface_active[k] = sp.gap + st.dt_next * un < 0;
+        }
+      });
+    }
     for (int k = 0; k < n; ++k)
       if (ws.surface_active[k]) {
         const SurfacePoint& sp = ws.surface_points[k];

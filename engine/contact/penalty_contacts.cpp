@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "contact/contact.hpp"
+#include "model/parallel_region.hpp"
 #include "contact/rigid_view.hpp"
 #include "geometry/analytic_surface.hpp"
 
@@ -49,11 +50,14 @@ void apply_penalty_contacts(Model& m, const StepTimes& st,
   }
   // The four per-node arrays cleared in parallel: serially they were most of
   // the step's serial time (perf, 97k elastic block, 1 thread).
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
-        for (auto* a : {&s.f_contact, &s.fc_normal, &s.fc_tangent, &s.fc_surface_velocity})
-          std::fill(a->begin() + r.begin(), a->begin() + r.end(), Vec3::Zero());
-      });
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
+          for (auto* a : {&s.f_contact, &s.fc_normal, &s.fc_tangent, &s.fc_surface_velocity})
+            std::fill(a->begin() + r.begin(), a->begin() + r.end(), Vec3::Zero());
+        });
+  }
   const double dtn = st.dt_n > 0 ? st.dt_n : st.dt_next;
   auto add = [&](ContactPair& pair, int node, const PenaltyForce& f) {
     s.f_contact[node] += f.normal + f.tangent;

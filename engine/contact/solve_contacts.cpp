@@ -33,6 +33,7 @@
 #include <cstdint>
 
 #include "contact/contact.hpp"
+#include "model/parallel_region.hpp"
 #include "contact/contact_laws.hpp"
 
 namespace impact {
@@ -288,10 +289,13 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
       if (count < kParallelColour) {
         for (int j = 0; j < count; ++j) update_contact(members[j]);
       } else {
-        tbb::parallel_for(tbb::blocked_range<int>(0, count, 128),
-                          [&](const tbb::blocked_range<int>& rg) {
-                            for (int j = rg.begin(); j < rg.end(); ++j) update_contact(members[j]);
-                          });
+        {
+          const ParallelRegion timed;  // model/parallel_region.hpp
+          tbb::parallel_for(tbb::blocked_range<int>(0, count, 128),
+                            [&](const tbb::blocked_range<int>& rg) {
+                              for (int j = rg.begin(); j < rg.end(); ++j) update_contact(members[j]);
+                            });
+        }
       }
     }
     size = 0;

@@ -48,6 +48,7 @@
 #include <limits>
 
 #include "elements/element_kernel.hpp"
+#include "model/parallel_region.hpp"
 #include "elements/hex8.hpp"
 #include "elements/quad4.hpp"
 #include "elements/compute_internal_forces.hpp"
@@ -269,20 +270,23 @@ ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace&
     const int chunks = (n + kChunk - 1) / kChunk;
     std::vector<ChunkResult>& res = ws.chunks;
     res.assign(chunks, ChunkResult{});  // keeps its capacity
-    tbb::parallel_for(0, chunks, [&](int ci) {
-      const int e0 = ci * kChunk, e1 = std::min(n, e0 + kChunk);
-      switch (b.type) {
-        case ElementType::hex8:
-          if (b.points == 1)
-            hex8(m, b, e0, e1, dt_prev, q, res[ci]);
-          else
-            hex8_full_chunk(m, b, e0, e1, dt_prev, q, res[ci]);
-          break;
-        case ElementType::quad4: quad4_chunk(m, b, e0, e1, dt_prev, q, thickness, res[ci]); break;
-        case ElementType::tet4: tet4_chunk(m, b, e0, e1, dt_prev, q, res[ci]); break;
-        case ElementType::tri3: tri3_chunk(m, b, e0, e1, dt_prev, q, thickness, res[ci]); break;
-      }
-    });
+    {
+      const ParallelRegion timed;  // model/parallel_region.hpp
+      tbb::parallel_for(0, chunks, [&](int ci) {
+        const int e0 = ci * kChunk, e1 = std::min(n, e0 + kChunk);
+        switch (b.type) {
+          case ElementType::hex8:
+            if (b.points == 1)
+              hex8(m, b, e0, e1, dt_prev, q, res[ci]);
+            else
+              hex8_full_chunk(m, b, e0, e1, dt_prev, q, res[ci]);
+            break;
+          case ElementType::quad4: quad4_chunk(m, b, e0, e1, dt_prev, q, thickness, res[ci]); break;
+          case ElementType::tet4: tet4_chunk(m, b, e0, e1, dt_prev, q, res[ci]); break;
+          case ElementType::tri3: tri3_chunk(m, b, e0, e1, dt_prev, q, thickness, res[ci]); break;
+        }
+      });
+    }
     // Serial reduction in chunk order: the same answer for any thread count.
     for (const ChunkResult& r : res) {
       if (r.dt_min < out.dt_min) {
@@ -299,18 +303,21 @@ ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace&
   }
   // Gather: each node sums its corners in the fixed CSR order.
   const int nn = m.state.size();
-  tbb::parallel_for(tbb::blocked_range<int>(0, nn, 1024), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i < r.end(); ++i) {
-      Vec3 fi = Vec3::Zero(), fh = Vec3::Zero();
-      for (int k = m.node_corner_start[i]; k < m.node_corner_start[i + 1]; ++k) {
-        const std::size_t s = m.corner_of_node[k];
-        fi += m.corner_f_int[s];
-        fh += m.corner_f_hg[s];
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, nn, 1024), [&](const tbb::blocked_range<int>& r) {
+      for (int i = r.begin(); i < r.end(); ++i) {
+        Vec3 fi = Vec3::Zero(), fh = Vec3::Zero();
+        for (int k = m.node_corner_start[i]; k < m.node_corner_start[i + 1]; ++k) {
+          const std::size_t s = m.corner_of_node[k];
+          fi += m.corner_f_int[s];
+          fh += m.corner_f_hg[s];
+        }
+        m.state.f_int[i] = fi;
+        m.state.f_hg[i] = fh;
       }
-      m.state.f_int[i] = fi;
-      m.state.f_hg[i] = fh;
-    }
-  });
+    });
+  }
   return out;
 }
 

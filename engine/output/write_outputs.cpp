@@ -1,4 +1,5 @@
 #include "output/write_outputs.hpp"
+#include "model/parallel_region.hpp"
 
 #include <Eigen/Dense>
 #include <cerrno>
@@ -368,19 +369,22 @@ void OutputWriter::fill_frame(const StepView& sim, int bi, FrameData& fd) const 
                           ? array_at(fd.point_data, np, "contact_force", 3, points).data()
                           : nullptr;
   fd.point_data.resize(np);
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i < r.end(); ++i) {
-      const int g = i0 + i;
-      const Vec3 u = m.state.x[g] - m.info.X[g];
-      const Vec3 v = vs ? sim.velocity_at_n(g) : Vec3::Zero();
-      for (int k = 0; k < 3; ++k) {
-        xs[3 * i + k] = m.state.x[g][k];
-        if (us) us[3 * i + k] = u[k];
-        if (vs) vs[3 * i + k] = v[k];
-        if (fc) fc[3 * i + k] = m.state.f_contact[g][k];
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
+      for (int i = r.begin(); i < r.end(); ++i) {
+        const int g = i0 + i;
+        const Vec3 u = m.state.x[g] - m.info.X[g];
+        const Vec3 v = vs ? sim.velocity_at_n(g) : Vec3::Zero();
+        for (int k = 0; k < 3; ++k) {
+          xs[3 * i + k] = m.state.x[g][k];
+          if (us) us[3 * i + k] = u[k];
+          if (vs) vs[3 * i + k] = v[k];
+          if (fc) fc[3 * i + k] = m.state.f_contact[g][k];
+        }
       }
-    }
-  });
+    });
+  }
 
   std::size_t cells = 0;
   fd.connectivity.clear();
@@ -426,33 +430,36 @@ void OutputWriter::fill_frame(const StepView& sim, int bi, FrameData& fd) const 
     // One value per cell: a multi-point element (hex8_full) writes the
     // volume average over its points (reference weights w0_q; with F-bar
     // every point's current volume is J_e w0_q, the same proportions).
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, b.size(), 2048), [&](const tbb::blocked_range<int>& r) {
-          for (int e = r.begin(); e < r.end(); ++e) {
-            Vec6 s = Vec6::Zero();
-            double ep = 0, th = 0, wsum = 0;
-            for (int q = 0; q < b.points; ++q) {
-              const int p = e * b.points + q;
-              const double w = b.points == 1 ? 1.0 : b.point_weight(e, q);
-              s += w * b.stress[p];
-              if (eps) ep += w * materials::equivalent_plastic_strain(mat, b.state, p);
-              if (temp) th += w * materials::temperature(mat, b.state, p);
-              wsum += w;
+    {
+      const ParallelRegion timed;  // model/parallel_region.hpp
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, b.size(), 2048), [&](const tbb::blocked_range<int>& r) {
+            for (int e = r.begin(); e < r.end(); ++e) {
+              Vec6 s = Vec6::Zero();
+              double ep = 0, th = 0, wsum = 0;
+              for (int q = 0; q < b.points; ++q) {
+                const int p = e * b.points + q;
+                const double w = b.points == 1 ? 1.0 : b.point_weight(e, q);
+                s += w * b.stress[p];
+                if (eps) ep += w * materials::equivalent_plastic_strain(mat, b.state, p);
+                if (temp) th += w * materials::temperature(mat, b.state, p);
+                wsum += w;
+              }
+              if (b.points > 1) {
+                s /= wsum;
+                ep /= wsum;
+                th /= wsum;
+              }
+              const std::size_t c = first + static_cast<std::size_t>(e);
+              if (stress)
+                for (int k = 0; k < 6; ++k) stress[6 * c + static_cast<std::size_t>(k)] = s[k];
+              if (vm) vm[c] = von_mises(s);
+              if (pr) pr[c] = -(s[0] + s[1] + s[2]) / 3.0;
+              if (eps) eps[c] = ep;
+              if (temp) temp[c] = th;
             }
-            if (b.points > 1) {
-              s /= wsum;
-              ep /= wsum;
-              th /= wsum;
-            }
-            const std::size_t c = first + static_cast<std::size_t>(e);
-            if (stress)
-              for (int k = 0; k < 6; ++k) stress[6 * c + static_cast<std::size_t>(k)] = s[k];
-            if (vm) vm[c] = von_mises(s);
-            if (pr) pr[c] = -(s[0] + s[1] + s[2]) / 3.0;
-            if (eps) eps[c] = ep;
-            if (temp) temp[c] = th;
-          }
-        });
+          });
+    }
     first += static_cast<std::size_t>(b.size());
   }
   fd.field_strings.assign(1, {"body", body.name});

@@ -1,4 +1,5 @@
 #include "run/simulation.hpp"
+#include "model/parallel_region.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -167,14 +168,17 @@ bool Simulation::check_stability(std::string& why) {
     return false;
   }
   const auto& s = model_.state;
-  const int bad = tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<int>(0, s.size(), 4096), std::numeric_limits<int>::max(),
-      [&](const tbb::blocked_range<int>& r, int acc) {
-        for (int i = r.begin(); i < r.end() && i < acc; ++i)
-          if (!s.x[i].allFinite() || !s.v[i].allFinite()) return i;
-        return acc;
-      },
-      [](int a, int b) { return std::min(a, b); });
+  const int bad = [&] {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    return tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<int>(0, s.size(), 4096), std::numeric_limits<int>::max(),
+        [&](const tbb::blocked_range<int>& r, int acc) {
+          for (int i = r.begin(); i < r.end() && i < acc; ++i)
+            if (!s.x[i].allFinite() || !s.v[i].allFinite()) return i;
+          return acc;
+        },
+        [](int a, int b) { return std::min(a, b); });
+  }();
   if (bad != std::numeric_limits<int>::max()) {
     const int b = model_.info.body[bad];
     why = at() + "node " + std::to_string(bad - model_.bodies[b].first_node) + " of body '" +

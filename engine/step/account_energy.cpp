@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "step/stages.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 namespace {
@@ -29,6 +30,7 @@ using Sums = std::array<double, 7>;
 Sums body_sums(const Model& m, const StepTimes& st, int first, int count) {
   const auto& s = m.state;
   const double h = st.dt_prev;
+  const ParallelRegion timed;  // model/parallel_region.hpp
   return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<int>(first, first + count, 2048), Sums{},
       [&](const tbb::blocked_range<int>& r, Sums acc) {

@@ -5,15 +5,19 @@
 #include <Eigen/Geometry>
 
 #include "step/stages.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 
 void advance_positions(Model& m, const StepTimes& st) {
   auto& s = m.state;
   const double dt = st.dt_next;
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i < r.end(); ++i) s.x[i] += dt * s.v[i];
-  });
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
+      for (int i = r.begin(); i < r.end(); ++i) s.x[i] += dt * s.v[i];
+    });
+  }
   // Free rigid bodies move as a whole: c += dt V, R <- exp(dt [omega]x) R
   // (Rodrigues' rotation by the angle dt |omega| about omega), x_i = c + R r0_i.
   for (RigidBody& rb : m.rigid) {

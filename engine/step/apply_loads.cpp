@@ -4,15 +4,19 @@
 #include <tbb/parallel_for.h>
 
 #include "step/stages.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 
 void apply_loads(Model& m) {
   const Vec3 g = m.gravity;
   auto& s = m.state;
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i < r.end(); ++i) s.f_ext[i] = s.mass[i] * g;
-  });
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
+      for (int i = r.begin(); i < r.end(); ++i) s.f_ext[i] = s.mass[i] * g;
+    });
+  }
 }
 
 }  // namespace impact

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "step/stages.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 
@@ -15,24 +16,27 @@ void predict_velocities(Model& m, const StepTimes& st) {
   auto& s = m.state;
   const auto& info = m.info;
   const double dt = st.dt_n;
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int i = r.begin(); i < r.end(); ++i) {
-      s.v_old[i] = s.v[i];
-      const Vec3 f = s.f_ext[i] + s.f_contact[i] - s.f_int[i] - s.f_hg[i];
-      Vec3 v = s.v[i] + (dt * s.inv_mass[i]) * f;
-      const auto& c = info.constraint[i];
-      if (c[0] | c[1] | c[2]) {
-        for (int k = 0; k < 3; ++k) {
-          if (!c[k]) continue;
-          const double vp = c[k] == 2 ? info.prescribed[i][k] : 0.0;
-          if (dt > 0) s.f_ext[i][k] += s.mass[i] * (vp - v[k]) / dt;
-          v[k] = vp;
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, s.size(), 4096), [&](const tbb::blocked_range<int>& r) {
+      for (int i = r.begin(); i < r.end(); ++i) {
+        s.v_old[i] = s.v[i];
+        const Vec3 f = s.f_ext[i] + s.f_contact[i] - s.f_int[i] - s.f_hg[i];
+        Vec3 v = s.v[i] + (dt * s.inv_mass[i]) * f;
+        const auto& c = info.constraint[i];
+        if (c[0] | c[1] | c[2]) {
+          for (int k = 0; k < 3; ++k) {
+            if (!c[k]) continue;
+            const double vp = c[k] == 2 ? info.prescribed[i][k] : 0.0;
+            if (dt > 0) s.f_ext[i][k] += s.mass[i] * (vp - v[k]) / dt;
+            v[k] = vp;
+          }
         }
+        s.v_star[i] = v;
+        s.v[i] = v;
       }
-      s.v_star[i] = v;
-      s.v[i] = v;
-    }
-  });
+    });
+  }
   // Free rigid bodies (model.hpp RigidBody): the nodal forces summed to a
   // force and a torque about the centre, central difference on the momenta,
   // and the nodes moving with the body.

@@ -18,11 +18,14 @@
 //   contact_pct   detection + solve, in % of the step (the StepProfile's stages)
 //   contacts      the most contacts active in one timed step
 //   sweeps        the most Gauss-Seidel sweeps in one timed step
+//   serial        (1 thread) the step's serial fraction: the share of its
+//                 wall time outside parallel loops (model/parallel_region.hpp)
 //   label         ms per step of the element loop, detection, solve and all stages
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +33,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/parallel_region.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "setup/build_model.hpp"
@@ -95,6 +99,8 @@ void contact_steps(benchmark::State& state, const std::string& scene, int warm) 
   for (int k = 0; k < warm; ++k) sim.step();
   const StepProfile before = sim.result().profile;
   int active = 0, sweeps = 0;
+  ParallelRegion::enable(threads == 1);  // the serial fraction, one thread
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     if (!sim.step()) {
       state.SkipWithError("the run stopped (unstable or at end_time) within the timed steps");
@@ -103,7 +109,11 @@ void contact_steps(benchmark::State& state, const std::string& scene, int warm) 
     active = std::max(active, sim.contact_stats().active);
     sweeps = std::max(sweeps, sim.contact_stats().sweeps);
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double inside = ParallelRegion::seconds_inside();
+  ParallelRegion::enable(false);
   if (state.error_occurred()) return;
+  if (threads == 1) state.counters["serial"] = 1 - inside / wall;
 
   const auto& a = before.seconds;
   const auto& b = sim.result().profile.seconds;

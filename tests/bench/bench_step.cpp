@@ -15,6 +15,9 @@
 //   elem_cycle   wall time per element-cycle (a rate, inverted: 613ns = 0.613 us)
 //   speedup      1-thread time / this time, for the same material and size
 //                (the 1-thread run just before; absent when it was filtered out)
+//   serial       (1 thread) the step's serial fraction: the share of the
+//                step's wall time outside parallel loops
+//                (model/parallel_region.hpp; the target <= 2%)
 //   label        the share of each stage of the step (StepProfile), in %
 // and hex8_kernel/n/kernel: the one-point hex8 kernel's scalar, portable and
 // AVX2 builds on the elastic 97k block, 1 thread, with vs_scalar (the
@@ -32,6 +35,7 @@
 
 #include "elements/compute_internal_forces.hpp"
 #include "elements/element_kernel.hpp"
+#include "model/parallel_region.hpp"
 #include "run/simulation.hpp"
 #include "setup/build_model.hpp"
 
@@ -103,6 +107,9 @@ void step_block(benchmark::State& state, const std::string& material) {
   const StepProfile before = sim.result().profile;
   const double elements = sim.model().element_count();
 
+  // One thread: the time inside parallel loops is timed (the step's serial
+  // fraction, model/parallel_region.hpp).
+  ParallelRegion::enable(threads == 1);
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     if (!sim.step()) {
@@ -112,7 +119,10 @@ void step_block(benchmark::State& state, const std::string& material) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double inside = ParallelRegion::seconds_inside();
+  ParallelRegion::enable(false);
   if (state.error_occurred()) return;
+  if (threads == 1) state.counters["serial"] = 1 - inside / wall;
 
   const double cycles = elements * static_cast<double>(state.iterations());
   state.counters["elem_cycle"] =

@@ -206,6 +206,32 @@ TEST(CliOutputFails, FrameAndCollectionOnAFullDisk) {
   }
 }
 
+// A later frame on a full disk. Frames are written on a thread of their own
+// while the run goes on: the failure of frame 2 of 5 stops the run when the
+// next frame is due (or at the end), exit 4, and frames 3 and 4 are never
+// written; the .pvd lists frames 0 and 1 only (it is rewritten only after a
+// frame is on disk).
+TEST(CliOutputFails, LaterFrameOnAFullDiskStopsTheRun) {
+  TempDir dir;
+  const std::string file = write_base(
+      dir, replaced(replaced(kBase, "  frames: 2\n", "  frames: 5\n"), "end_time: 1.0e-6",
+                    "end_time: 2.0e-5"));
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out / "frames");
+  const fs::path tmp = out / "frames" / "bar_000002.vtu.tmp";
+  fs::create_symlink("/dev/full", tmp);
+  const Outcome r = cli({"run", file, "--out", out.string(), "--quiet", "--threads", "1"});
+  expect_output_failure(r, out, "cannot write " + tmp.string(), true);
+  EXPECT_FALSE(fs::exists(fs::symlink_status(tmp))) << "the .tmp was left behind";
+  for (const char* k : {"000000", "000001"})
+    EXPECT_TRUE(fs::exists(out / "frames" / (std::string("bar_") + k + ".vtu"))) << k;
+  for (const char* k : {"000002", "000003", "000004"})
+    EXPECT_FALSE(fs::exists(out / "frames" / (std::string("bar_") + k + ".vtu"))) << k;
+  const std::string pvd = slurp(out / "bar.pvd");
+  EXPECT_NE(pvd.find("bar_000001.vtu"), std::string::npos) << pvd;
+  EXPECT_EQ(pvd.find("bar_000002.vtu"), std::string::npos) << pvd;
+}
+
 // summary.json itself on a full disk: exit 4 (before the fix an uncaught
 // error, exit 4 with a bare message), nothing claims the run completed.
 TEST(CliOutputFails, SummaryOnAFullDisk) {
