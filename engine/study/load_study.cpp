@@ -35,7 +35,7 @@ using yaml::Value;
 const Names kRootKeys{"scene", "out", "parallel", "set", "vary", "metrics", "charts"};
 const Names kMetricKeys{"column", "columns", "measure", "value", "reference"};
 const Names kMeasures{"end",           "max",     "min", "max_abs", "first_crossing",
-                      "duration_nonzero", "end_difference"};
+                      "duration_nonzero", "end_difference", "max_below"};
 const Names kChartKeys{"kind", "x", "y", "series", "log_x", "log_y"};
 
 std::string read_file(const std::string& path) {
@@ -139,10 +139,11 @@ MetricDef read_metric(const Map::Entry& e, const StudyDef& s) {
     m.columns.push_back(col.text());
     m.columns_where = col.where();
   }
-  if (m.measure == Measure::first_crossing) {
+  if (m.measure == Measure::first_crossing || m.measure == Measure::max_below) {
     m.value = map.get("value").number();
   } else if (auto v = map.find("value")) {
-    v->fail("only first_crossing takes a value (the level it crosses)");
+    v->fail("only first_crossing and max_below take a value (the level crossed, the level "
+            "measured down from)");
   }
   if (auto r = map.find("reference")) {
     m.reference = r->number();

@@ -91,11 +91,14 @@ double measure(const MetricDef& m, const History& h) {
       return (*end)[c] - (*end)[b];
     case Measure::max:
     case Measure::min:
-    case Measure::max_abs: {
+    case Measure::max_abs:
+    case Measure::max_below: {
       double best = m.measure == Measure::min ? std::numeric_limits<double>::infinity()
                                               : -std::numeric_limits<double>::infinity();
       for (const auto& row : h.rows) {
-        const double y = m.measure == Measure::max_abs ? std::abs(row[c]) : row[c];
+        const double y = m.measure == Measure::max_abs     ? std::abs(row[c])
+                         : m.measure == Measure::max_below ? m.value - row[c]
+                                                           : row[c];
         if (std::isnan(y)) return kNaN;
         best = m.measure == Measure::min ? std::min(best, y) : std::max(best, y);
       }

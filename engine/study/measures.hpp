@@ -37,6 +37,11 @@ History read_history(const std::string& path);
 //   duration_nonzero  t[last k with y[k] != 0] - t[first such k] (0 if none):
 //                     a contact time, to within the history interval
 //   end_difference    a[n-1] - b[n-1] for columns [a, b]
+//   max_below         the largest value - y[k], with `value:` the level (NaN
+//                     if any y[k] is NaN): how deep y went under the level,
+//                     e.g. a bbox minimum under a wall, the penetration;
+//                     negative if y stayed above it (an addition to
+//                     SCENE.md's seven measures)
 // Throws std::runtime_error when a column is not in the history.
 double measure(const MetricDef& metric, const History& history);
 

@@ -32,7 +32,8 @@ enum class Measure {
   max_abs,
   first_crossing,
   duration_nonzero,
-  end_difference
+  end_difference,
+  max_below  // an addition to SCENE.md's seven (engine/study/README.md)
 };
 
 struct MetricDef {
@@ -40,7 +41,7 @@ struct MetricDef {
   Measure measure = Measure::end;
   std::string measure_name;          // as written ("duration_nonzero")
   std::vector<std::string> columns;  // one column, or two for end_difference
-  double value = 0;                  // first_crossing: the level crossed
+  double value = 0;                  // first_crossing: the level crossed; max_below: the level
   std::optional<double> reference;   // NAME.error = |value - reference| / |reference|
   SourceRef where;                   // the metric's key
   SourceRef columns_where;           // its `column` / `columns` key

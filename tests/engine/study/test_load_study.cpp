@@ -156,6 +156,13 @@ TEST(StudyBadInput, FirstCrossingWithoutValue) {
   expect_refused(text, "  ke:", "metrics.ke.value", "missing required key of a metric");
 }
 
+// max_below (an addition) measures down from a level: it needs one, as
+// first_crossing does.
+TEST(StudyBadInput, MaxBelowWithoutValue) {
+  const std::string text = replaced(kStudy, "measure: end", "measure: max_below");
+  expect_refused(text, "  ke:", "metrics.ke.value", "missing required key of a metric");
+}
+
 TEST(StudyBadInput, EndDifferenceWithOneColumn) {
   const std::string text = replaced(kStudy, "measure: end", "measure: end_difference");
   expect_refused(text, "column: kinetic", "metrics.ke.column", "end_difference takes two columns");

@@ -113,6 +113,17 @@ TEST_F(Measures, EndDifference) {
   EXPECT_EQ(of(Measure::end_difference, {"b", "a"}), 2.0);
 }
 
+// The deepest excursion under a level: a goes down to -7, so 7 under 0 and
+// 8 under 1; under -10 it never goes: -3 (the closest it came, above). A
+// NaN in the column makes it NaN, as for max and min. Exact: one
+// subtraction of small integers.
+TEST_F(Measures, MaxBelow) {
+  EXPECT_EQ(of(Measure::max_below, {"a"}, 0.0), 7.0);
+  EXPECT_EQ(of(Measure::max_below, {"a"}, 1.0), 8.0);
+  EXPECT_EQ(of(Measure::max_below, {"a"}, -10.0), -3.0);
+  EXPECT_TRUE(std::isnan(of(Measure::max_below, {"n"}, 0.0)));
+}
+
 TEST_F(Measures, UnknownColumnThrows) {
   EXPECT_THROW(of(Measure::end, {"nope"}), std::runtime_error);
   EXPECT_THROW(of(Measure::end_difference, {"a", "nope"}), std::runtime_error);
@@ -125,7 +136,7 @@ TEST(MeasuresEmpty, NoRowsIsNaN) {
   MetricDef d;
   d.columns = {"a"};
   for (Measure m : {Measure::end, Measure::max, Measure::min, Measure::max_abs,
-                    Measure::first_crossing, Measure::duration_nonzero}) {
+                    Measure::first_crossing, Measure::duration_nonzero, Measure::max_below}) {
     d.measure = m;
     EXPECT_TRUE(std::isnan(measure(d, h))) << static_cast<int>(m);
   }
