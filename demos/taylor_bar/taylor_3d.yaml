@@ -14,7 +14,8 @@ bodies:
     mesh: {generate: cylinder, radius: 3.2e-3, length: 32.4e-3, axis: y, cells: {radial: 8, axial: 60},
            origin: [0, 1.0e-8, 0]}
     element: hex8
-    hourglass: {model: viscous, coefficient: 0.1}
+    # hourglass: the default, viscous 0.1 (no key, so that a study can set
+    # element hex8_full, which has no hourglass modes and refuses the key)
     initial_velocity: [0, -227.0, 0]
   - name: wall
     type: surface
