@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""The charts of the seed demos (demos/seeds/README.md), drawn from the
+history.csv of a study's runs (OUT/runs/NNN/, one per contact method, in
+the order of study.csv). Usage:
+  plot_seeds.py coulomb OUT PNG   kinetic energy against time, each method,
+                                  beside 1/2 m (v0 - mu g t)^2 (REFERENCES.md)
+  plot_seeds.py plate OUT PNG     kinetic, internal, friction dissipation and
+                                  total energy against time, each method
+Runs with Debian's /usr/bin/python3 (matplotlib)."""
+import csv
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def runs(out):
+    """(method, history rows as dicts of floats) of each run of OUT/study.csv."""
+    with open(f"{out}/study.csv", newline="") as f:
+        table = list(csv.DictReader(f))
+    result = []
+    for r in table:
+        with open(f"{out}/runs/{int(r['run']):03d}/history.csv", newline="") as f:
+            rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        result.append((r["contacts.0.method"], rows))
+    return result
+
+
+def column(rows, name):
+    return [r[name] for r in rows]
+
+
+def coulomb(out, png):
+    # block_on_plane.yaml: steel 7800 kg/m^3, 20 x 20 x 10 mm, v0 = 1 m/s, mu = 0.5.
+    m, v0, mu, g = 7800 * 0.02 * 0.02 * 0.01, 1.0, 0.5, 9.81
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for (method, rows), style in zip(runs(out), ["-", "--"]):
+        ax.plot(column(rows, "time"), [1e3 * k for k in column(rows, "kinetic")], style,
+                lw=2, label=f"impact, {method}")
+    t = [i * 0.25 / 500 for i in range(501)]
+    closed = [1e3 * 0.5 * m * max(v0 - mu * g * s, 0.0) ** 2 for s in t]
+    ax.plot(t, closed, ":", color="black", lw=1.5, label="1/2 m (v0 - mu g t)^2")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("kinetic energy (mJ)")
+    ax.set_title("Coulomb block, mu = 0.5, v0 = 1 m/s", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=80)
+
+
+def plate(out, png):
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    colours = {"kinetic": "C0", "internal": "C1", "friction_dissipation": "C2", "total": "C3"}
+    for (method, rows), style in zip(runs(out), ["-", "--"]):
+        t = [1e6 * s for s in column(rows, "time")]
+        total = [r["kinetic"] + r["internal"] + r["hourglass"] + r["friction_dissipation"]
+                 for r in rows]
+        for name, colour in colours.items():
+            y = total if name == "total" else column(rows, name)
+            ax.plot(t, y, style, color=colour, lw=1.5, label=f"{name}, {method}")
+    ax.set_xlabel("time (us)")
+    ax.set_ylabel("energy (J)")
+    ax.set_title("oblique plate impact, 41 x 80 quad4, mu = 0.3 (solid: bipotential, "
+                 "dashed: penalty)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(png, dpi=80)
+
+
+if __name__ == "__main__":
+    kinds = {"coulomb": coulomb, "plate": plate}
+    if len(sys.argv) != 4 or sys.argv[1] not in kinds:
+        sys.exit(__doc__)
+    kinds[sys.argv[1]](sys.argv[2], sys.argv[3])
