@@ -4,8 +4,10 @@ history.csv of a study's runs (OUT/runs/NNN/, one per contact method, in
 the order of study.csv). Usage:
   plot_seeds.py coulomb OUT PNG   kinetic energy against time, each method,
                                   beside 1/2 m (v0 - mu g t)^2 (REFERENCES.md)
-  plot_seeds.py plate OUT PNG     kinetic, internal, friction dissipation and
-                                  total energy against time, each method
+  plot_seeds.py plate OUT PNG     kinetic, internal, friction dissipation,
+                                  contact work and their total (with the
+                                  hourglass energy: the balance of
+                                  REFERENCES.md) against time, each method
 Runs with Debian's /usr/bin/python3 (matplotlib)."""
 import csv
 import sys
@@ -53,11 +55,12 @@ def coulomb(out, png):
 
 def plate(out, png):
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    colours = {"kinetic": "C0", "internal": "C1", "friction_dissipation": "C2", "total": "C3"}
+    colours = {"kinetic": "C0", "internal": "C1", "friction_dissipation": "C2",
+               "contact_work": "C4", "total": "C3"}
     for (method, rows), style in zip(runs(out), ["-", "--"]):
         t = [1e6 * s for s in column(rows, "time")]
-        total = [r["kinetic"] + r["internal"] + r["hourglass"] + r["friction_dissipation"]
-                 for r in rows]
+        total = [r["kinetic"] + r["internal"] + r["hourglass"] + r["friction_dissipation"] +
+                 r["contact_work"] for r in rows]
         for name, colour in colours.items():
             y = total if name == "total" else column(rows, name)
             ax.plot(t, y, style, color=colour, lw=1.5, label=f"{name}, {method}")
