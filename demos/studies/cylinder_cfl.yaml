@@ -7,7 +7,7 @@
 # demo's (radial 6, axial 24: 2,592 hex8 instead of 20,736; a full-mesh run
 # at cfl 0.9 takes 16 s, this one about 1 s) so that the 30 runs take half a minute;
 # the README says what the demo's own mesh gives at the limit.
-# Regenerate (about 30 s):
+# Regenerate (about 25 s):
 #   ./build/release/engine/impact study demos/studies/cylinder_cfl.yaml
 scene: ../cylinder_oblique.yaml
 out: cylinder_cfl
