@@ -1,5 +1,8 @@
 #include "candidate_search.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 
@@ -19,6 +22,7 @@ struct Body {
   int id = 0;
   Surface surface;
   std::vector<int> nodes;               // slave nodes, sorted
+  int node_count = 0;                   // required_node_count(surface), once
   std::vector<Eigen::Vector3d> node_x;  // their positions at the last update
   SelfContactFilter filter;
   std::unique_ptr<FacetTree> tree;  // null until the first update (or no facets)
@@ -113,6 +117,7 @@ void CandidateSearch::set_surfaces(std::vector<BodySurface> surfaces) {
     b.id = surfaces[i].body;
     b.surface = std::move(surfaces[i].surface);
     b.nodes = surface_nodes(b.surface);
+    b.node_count = required_node_count(b.surface);
     b.filter = SelfContactFilter(b.surface, b.nodes);
   }
 }
@@ -120,13 +125,16 @@ void CandidateSearch::set_surfaces(std::vector<BodySurface> surfaces) {
 void CandidateSearch::update(int body, std::span<const Eigen::Vector3d> x) {
   const int s = impl_->slot(body);
   Body& b = impl_->bodies[s];
-  if (static_cast<int>(x.size()) < required_node_count(b.surface))
+  if (static_cast<int>(x.size()) < b.node_count)
     throw std::invalid_argument("CandidateSearch: body " + std::to_string(body) + " has " +
                                 std::to_string(x.size()) + " positions, its surface needs " +
-                                std::to_string(required_node_count(b.surface)));
+                                std::to_string(b.node_count));
   if (b.surface.facets.empty()) return;
   b.node_x.resize(b.nodes.size());
-  for (std::size_t i = 0; i < b.nodes.size(); ++i) b.node_x[i] = x[b.nodes[i]];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, b.nodes.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i < r.end(); ++i) b.node_x[i] = x[b.nodes[i]];
+                    });
   if (!b.tree) {
     b.tree = std::make_unique<FacetTree>(b.surface, x, impl_->options.rebuild_ratio);
     b.tree->object()->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(s)));

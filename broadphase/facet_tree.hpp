@@ -31,12 +31,14 @@ class FacetTree {
   // Builds the tree on positions x. rebuild_ratio: see refit().
   FacetTree(const Surface& s, std::span<const Eigen::Vector3d> x, double rebuild_ratio);
 
-  // New positions, same topology. Refits bottom-up:
-  //   beginReplaceModel(); replaceSubModel(v); endReplaceModel(true, true);
-  // then computeLocalAABB() and the object's computeAABB() (the caller
-  // updates the manager). Rebuilds instead, with endReplaceModel(false), when
-  // the refit has degraded (degradation() > rebuild_ratio). Returns true on
-  // a rebuild.
+  // New positions, same topology. Refits bottom-up, in parallel one tree
+  // level at a time (FCL's own refit, endReplaceModel(true, true), is
+  // serial: the same boxes), then the geometry's and the object's boxes
+  // (the caller updates the manager). Rebuilds instead, with FCL's
+  // replaceSubModel and endReplaceModel(false), when the refit has degraded
+  // (degradation() > rebuild_ratio). Returns true on a rebuild. FCL's copy
+  // of the vertices is brought up to date on a rebuild only: nothing here
+  // reads it in between.
   bool refit(std::span<const Eigen::Vector3d> x);
 
   // Appends to hits every facet whose box overlaps q (box.hpp). stack is
@@ -73,6 +75,8 @@ class FacetTree {
 
  private:
   void compute_boxes(std::span<const Eigen::Vector3d> x);
+  void index_levels();   // after a build: the nodes by level, for refit_levels
+  void refit_levels();   // the tree's boxes from boxes_, bottom-up in parallel
   void finish_update();  // local AABB, object AABB, bounds
 
   const Surface* surface_;  // owned by the caller, outlives the tree
@@ -82,6 +86,9 @@ class FacetTree {
   std::shared_ptr<fcl::BVHModel<fcl::AABBd>> model_;
   std::unique_ptr<fcl::CollisionObjectd> object_;
   Box bounds_;
+  // The tree's leaves, and its internal nodes deepest level first: level l
+  // is internal_by_level_[level_start_[l] .. level_start_[l + 1]).
+  std::vector<int> leaves_, internal_by_level_, level_start_;
   double fresh_quality_ = 1;
   int builds_ = 0, refits_ = 0;
 };

@@ -200,32 +200,53 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     const Body& b = m.bodies[bodies_[k]];
     auto& xp = predicted_[k];
     xp.resize(b.node_count);
-    for (int i = 0; i < b.node_count; ++i)
-      xp[i] = s.x[b.first_node + i] + dt * s.v_star[b.first_node + i];
+    // The candidate search's update is parallel inside (broadphase/ does
+    // not see model/'s clock): timed as one region with the positions.
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, b.node_count, 4096),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int i = r.begin(); i < r.end(); ++i)
+                          xp[i] = s.x[b.first_node + i] + dt * s.v_star[b.first_node + i];
+                      });
     search_->update(bodies_[k], xp);
   }
   node_normals_.resize(bodies_.size());
   facet_areas_.resize(bodies_.size());
   // Outward normals of the surface nodes at x^n (area-weighted facet
   // normals), to tell which facet a node on an edge or corner of the other
-  // body really faces.
+  // body really faces. The facets' area vectors in parallel, then each
+  // node's sum over the facets around it in increasing facet order (the
+  // order the serial scatter over facets added them: the same sums).
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const Body& b = m.bodies[bodies_[k]];
     auto& nn = node_normals_[k];
-    nn.assign(b.node_count, Vec3::Zero());
+    if (nn.size() != static_cast<std::size_t>(b.node_count)) nn.assign(b.node_count, Vec3::Zero());
     const auto& facets = search_->surface(bodies_[k]).facets;
     auto& areas = facet_areas_[k];
     areas.resize(facets.size());
-    for (std::size_t fi = 0; fi < facets.size(); ++fi) {
-      const auto& f = facets[fi];
-      const int nf = broadphase::facet_size(f);
-      Vec3 c[4];
-      for (int i = 0; i < nf; ++i) c[i] = s.x[b.first_node + f[i]];
-      const Vec3 a = areas[fi] = facet_area_vector(c, nf);
-      for (int i = 0; i < nf; ++i) nn[f[i]] += a;
-    }
-    for (Vec3& v : nn)
-      if (v.squaredNorm() > 0) v.normalize();
+    const std::vector<int>& start = facet_start_[k];
+    const std::vector<int>& around = node_facets_[k];
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t fi = r.begin(); fi < r.end(); ++fi) {
+                          const auto& f = facets[fi];
+                          const int nf = broadphase::facet_size(f);
+                          Vec3 c[4];
+                          for (int i = 0; i < nf; ++i) c[i] = s.x[b.first_node + f[i]];
+                          areas[fi] = facet_area_vector(c, nf);
+                        }
+                      });
+    tbb::parallel_for(tbb::blocked_range<int>(0, b.node_count, 2048),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int i = r.begin(); i < r.end(); ++i) {
+                          if (start[i] == start[i + 1]) continue;  // not on the surface
+                          Vec3 v = Vec3::Zero();
+                          for (int j = start[i]; j < start[i + 1]; ++j) v += areas[around[j]];
+                          if (v.squaredNorm() > 0) v.normalize();
+                          nn[i] = v;
+                        }
+                      });
   }
   for (const PairDirection& pd : pairs_) {
     if (pd.penalty != penalty) continue;
@@ -250,10 +271,18 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
                             slice_scratch_[i]);
       });
     }
+    // Concatenated in slice order, each slice copied in parallel to its place.
     auto& cands = cands_;
-    cands.clear();
-    for (std::size_t i = 0; i < slices; ++i)
-      cands.insert(cands.end(), parts[i].begin(), parts[i].end());
+    auto& at = slice_offsets_;
+    at.assign(slices + 1, 0);
+    for (std::size_t i = 0; i < slices; ++i) at[i + 1] = at[i] + parts[i].size();
+    cands.resize(at[slices]);
+    {
+      const ParallelRegion timed;  // model/parallel_region.hpp
+      tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
+        std::copy(parts[i].begin(), parts[i].end(), cands.begin() + static_cast<std::ptrdiff_t>(at[i]));
+      });
+    }
     const Body& sb = m.bodies[pd.slave];
     const Body& mb = m.bodies[pd.master];
     const auto& surf = search_->surface(pd.master);

@@ -80,6 +80,7 @@ class BodyContactSearch {
       facet_areas_;  // per body in bodies_, per facet: its area vector at x^n
   // Per body in bodies_: the facets around each surface node (local ids), CSR.
   std::vector<std::vector<int>> facet_start_, node_facets_;
+  std::vector<std::size_t> slice_offsets_;  // where each slice's candidates go
   double margin_ = 0;                    // candidate search margin (m)
   double depth_limit_ = 0;               // deeper than this behind a facet: not its contact
   std::vector<char> first_pass_active_;  // local slave nodes of the last first pass in contact

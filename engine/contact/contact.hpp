@@ -45,6 +45,12 @@ struct ContactWorkspace {
   std::vector<int> nodes;
   std::vector<std::array<int, 1 + kMaxMasters>> slots;
   std::vector<Vec3> moved;
+  // Per model node: marked while the coupled solve numbers its nodes (all 0
+  // between solves), and its slot in `nodes`.
+  std::vector<std::uint8_t> node_mark;
+  std::vector<int> slot_of_node;
+  // Per contact: its warm-start impulse was found.
+  std::vector<char> warm;
   RigidView rigid;
   ContactColouring colouring;
 };

@@ -25,10 +25,13 @@
 // after the first steps the solve allocates nothing.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_scan.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -53,6 +56,30 @@ constexpr int kParallelColour = 256;
 
 // A slave node and its masters: the most nodes one contact touches.
 constexpr std::size_t kNodesPerContact = 1 + kMaxMasters;
+
+// f(k) for k in [0, n), in parallel (a range below the grain runs in line),
+// timed as a parallel region (model/parallel_region.hpp). For loops whose
+// iterations write only their own k's slots.
+template <class F>
+double parallel_max(std::size_t n, const F& f) {
+  const ParallelRegion timed;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 2048), 0.0,
+      [&](const tbb::blocked_range<std::size_t>& r, double acc) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k) acc = std::max(acc, f(k));
+        return acc;
+      },
+      [](double a, double b) { return std::max(a, b); });
+}
+
+template <class F>
+void parallel_contacts(std::size_t n, const F& f) {
+  const ParallelRegion timed;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k < r.end(); ++k) f(k);
+                    });
+}
 
 // The exact local impulse of a contact with isotropic W = 1 / mass: the
 // radial return (contact_laws.hpp), in the pair's friction (isotropic, or
@@ -149,7 +176,8 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   auto deformable_inv_mass = [&](int node) {
     return m.rigid_of_node[node] >= 0 ? 0.0 : free_inv_mass(m, node);
   };
-  for (std::size_t k = 0; k < cps.size(); ++k) {
+  // Per contact, each writing its own slots: in parallel.
+  parallel_contacts(cps.size(), [&](std::size_t k) {
     const ContactPoint& cp = cps[k];
     double w = deformable_inv_mass(cp.node);
     for (int i = 0; i < cp.masters; ++i)
@@ -160,26 +188,50 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
       anisotropic[k] = 1;
       W_rigid[k] = Wk;
     }
-  }
+  });
   auto active = [&](std::size_t k) { return anisotropic[k] || W[k] > 0; };
   // An impulse change d at contact k: +d on the slave, -N_i d on the masters.
+  // The nodes in increasing order and each contact's slots in that list.
+  // Marked in parallel, numbered by a parallel prefix sum over the nodes
+  // (the same numbers as sorting the list, which took a fifth of the
+  // block-on-block step's serial time: bench_contact, serial), the marks
+  // cleared again on the marked nodes only.
   std::vector<int>& nodes = ws.nodes;
-  nodes.clear();
-  for (const ContactPoint& cp : cps) {
-    nodes.push_back(cp.node);
-    for (int i = 0; i < cp.masters; ++i) nodes.push_back(cp.master_node[i]);
+  auto& mark = ws.node_mark;
+  auto& slot_of = ws.slot_of_node;
+  if (mark.size() != static_cast<std::size_t>(s.size())) {
+    mark.assign(s.size(), 0);
+    slot_of.assign(s.size(), -1);
   }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  auto slot = [&](int node) {
-    return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), node) - nodes.begin());
-  };
+  parallel_contacts(cps.size(), [&](std::size_t k) {
+    std::atomic_ref<std::uint8_t>(mark[cps[k].node]).store(1, std::memory_order_relaxed);
+    for (int i = 0; i < cps[k].masters; ++i)
+      std::atomic_ref<std::uint8_t>(mark[cps[k].master_node[i]]).store(1, std::memory_order_relaxed);
+  });
+  nodes.resize(s.size());
+  const ParallelRegion timed_scan;
+  const int marked = tbb::parallel_scan(
+      tbb::blocked_range<int>(0, s.size(), 4096), 0,
+      [&](const tbb::blocked_range<int>& r, int sum, bool final) {
+        for (int i = r.begin(); i < r.end(); ++i) {
+          if (!mark[i]) continue;
+          if (final) {
+            slot_of[i] = sum;
+            nodes[sum] = i;
+          }
+          ++sum;
+        }
+        return sum;
+      },
+      std::plus<int>());
+  nodes.resize(marked);
   auto& slots = ws.slots;
   slots.resize(cps.size());
-  for (std::size_t k = 0; k < cps.size(); ++k) {
-    slots[k][0] = slot(cps[k].node);
-    for (int i = 0; i < cps[k].masters; ++i) slots[k][1 + i] = slot(cps[k].master_node[i]);
-  }
+  parallel_contacts(cps.size(), [&](std::size_t k) {
+    slots[k][0] = slot_of[cps[k].node];
+    for (int i = 0; i < cps[k].masters; ++i) slots[k][1 + i] = slot_of[cps[k].master_node[i]];
+  });
+  parallel_contacts(nodes.size(), [&](std::size_t j) { mark[nodes[j]] = 0; });
   // The sweep's net velocity change per node (deformable) and per rigid body.
   std::vector<Vec3>& moved = ws.moved;
   moved.assign(nodes.size(), Vec3::Zero());
@@ -223,17 +275,23 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   };
   const double scale = m.last_contact_dt > 0 ? st.dt_n / m.last_contact_dt : 0.0;
   if (scale > 0) {
+    // Looked up in parallel; applied in contact order (the velocity sums'
+    // order, as before).
     const auto& mem = m.contact_memory;
-    for (std::size_t k = 0; k < cps.size(); ++k) {
-      if (!active(k)) continue;
+    auto& warm = ws.warm;
+    warm.assign(cps.size(), 0);
+    parallel_contacts(cps.size(), [&](std::size_t k) {
+      if (!active(k)) return;
       const std::uint64_t kk = key(cps[k]);
       const auto it = std::lower_bound(
           mem.begin(), mem.end(), kk,
           [](const Model::ContactMemory& a, std::uint64_t b) { return a.key < b; });
-      if (it == mem.end() || it->key != kk) continue;
+      if (it == mem.end() || it->key != kk) return;
       r[k] = scale * it->impulse;
-      apply(k, r[k]);
-    }
+      warm[k] = 1;
+    });
+    for (std::size_t k = 0; k < cps.size(); ++k)
+      if (warm[k]) apply(k, r[k]);
   }
   // Colours (contact_colouring.hpp): the resources of a contact are the
   // slots of its deformable nodes and its free rigid bodies (after them).
@@ -298,16 +356,16 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
         }
       }
     }
-    size = 0;
-    for (double qs : q_size) size = std::max(size, qs);
+    // Maxima (exact in any order): in parallel.
+    size = parallel_max(q_size.size(), [&](std::size_t k) { return q_size[k]; });
     // The sweep's net change of every node's velocity: two passes of a body
     // pair put two contacts on one physical constraint, whose impulses trade
     // between them while the velocities stay put; only the velocities count.
-    change = 0;
-    for (Vec3& dv : moved) {
-      change = std::max(change, dv.norm());
-      dv = Vec3::Zero();
-    }
+    change = parallel_max(moved.size(), [&](std::size_t j) {
+      const double c = moved[j].norm();
+      moved[j] = Vec3::Zero();
+      return c;
+    });
     for (double& dv : rigid.moved) {
       change = std::max(change, dv);
       dv = 0;
@@ -322,11 +380,13 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   if (change > kVelocityTolerance * size || !local_converged) stats.converged = false;
   // Remember this step's impulses (contacts come sorted by pair, then node).
   auto& mem = m.contact_memory;
-  mem.clear();
-  for (std::size_t k = 0; k < cps.size(); ++k) mem.push_back({key(cps[k]), r[k]});
-  std::sort(
-      mem.begin(), mem.end(),
-      [](const Model::ContactMemory& a, const Model::ContactMemory& b) { return a.key < b.key; });
+  mem.resize(cps.size());
+  parallel_contacts(cps.size(), [&](std::size_t k) { mem[k] = {key(cps[k]), r[k]}; });
+  // Contacts come sorted by pair, then slave node: mostly sorted already.
+  auto by_key = [](const Model::ContactMemory& a, const Model::ContactMemory& b) {
+    return a.key < b.key;
+  };
+  if (!std::is_sorted(mem.begin(), mem.end(), by_key)) std::sort(mem.begin(), mem.end(), by_key);
   m.last_contact_dt = st.dt_n;
 }
 
