@@ -1,5 +1,4 @@
 #include "contact/body_contact.hpp"
-#include "model/parallel_region.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -14,6 +13,7 @@
 #include "candidate_search.hpp"
 #include "contact/contact_geometry.hpp"
 #include "contact/mortar.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 namespace {
@@ -280,7 +280,8 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     {
       const ParallelRegion timed;  // model/parallel_region.hpp
       tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
-        std::copy(parts[i].begin(), parts[i].end(), cands.begin() + static_cast<std::ptrdiff_t>(at[i]));
+        std::copy(parts[i].begin(), parts[i].end(),
+                  cands.begin() + static_cast<std::ptrdiff_t>(at[i]));
       });
     }
     const Body& sb = m.bodies[pd.slave];
@@ -344,7 +345,8 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
                   }
                 }
                 if (cp.gap < -depth_limit_ || covered(f, nf, cp)) continue;
-                if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals)) continue;
+                if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals))
+                  continue;
                 // A facet the node's own surface does not face (their normals not
                 // opposed, e.g. the side of the other body's corner that a corner
                 // node touches) is not its contact.
@@ -523,57 +525,58 @@ void BodyContactSearch::mortar_weights(const Model& m, int pair_direction,
   // Each active slave's weights: kappa_j = sum_F int psi_s N_j / sum_F int psi_s.
   {
     const ParallelRegion timed;  // model/parallel_region.hpp
-    tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64), [&](const tbb::blocked_range<int>& r) {
-      for (int g = r.begin(); g < r.end(); ++g) {
-        if (!found_[g]) continue;
-        ContactPoint& cp = best_[g];
-        const int ln = cands[group[g]].slave_node;
-        std::array<int, 2 * MortarFacet::kMaxNodes> node;
-        std::array<double, 2 * MortarFacet::kMaxNodes> w;
-        int count = 0, support = 0;
-        double total = 0;
-        bool complete = true;
-        for (int k = start[ln]; k < start[ln + 1] && complete; ++k) {
-          const int fi = around[k];
-          if (!facing(fi, cp.normal)) continue;
-          const MortarFacet& mf = *integrals[slot_of[fi]];
-          complete = mf.complete();
-          ++support;
-          const auto& f = ssurf.facets[fi];
-          int corner = 0;
-          while (f[corner] != ln) ++corner;
-          for (int j = 0; j < mf.count && complete; ++j) {
-            int at = 0;
-            while (at < count && node[at] != mf.node[j]) ++at;
-            if (at == count) {
-              if (count == static_cast<int>(node.size())) {
-                complete = false;
-                break;
-              }
-              node[count] = mf.node[j];
-              w[count++] = 0;
-            }
-            w[at] += mf.integral[corner][j];
-            total += mf.integral[corner][j];
-          }
-        }
-        if (!complete || support == 0 || !(total > 0)) continue;
-        int kept = 0;
-        double sum = 0;
-        for (int j = 0; j < count; ++j)
-          if (std::abs(w[j]) > kMortarDrop * total) {
-            node[kept] = node[j];
-            w[kept++] = w[j];
-            sum += w[j];
-          }
-        if (kept == 0 || kept > kMaxMasters) continue;
-        cp.masters = kept;
-        for (int j = 0; j < kept; ++j) {
-          cp.master_node[j] = node[j];
-          cp.N[j] = w[j] / sum;
-        }
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, groups, 64),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int g = r.begin(); g < r.end(); ++g) {
+                          if (!found_[g]) continue;
+                          ContactPoint& cp = best_[g];
+                          const int ln = cands[group[g]].slave_node;
+                          std::array<int, 2 * MortarFacet::kMaxNodes> node;
+                          std::array<double, 2 * MortarFacet::kMaxNodes> w;
+                          int count = 0, support = 0;
+                          double total = 0;
+                          bool complete = true;
+                          for (int k = start[ln]; k < start[ln + 1] && complete; ++k) {
+                            const int fi = around[k];
+                            if (!facing(fi, cp.normal)) continue;
+                            const MortarFacet& mf = *integrals[slot_of[fi]];
+                            complete = mf.complete();
+                            ++support;
+                            const auto& f = ssurf.facets[fi];
+                            int corner = 0;
+                            while (f[corner] != ln) ++corner;
+                            for (int j = 0; j < mf.count && complete; ++j) {
+                              int at = 0;
+                              while (at < count && node[at] != mf.node[j]) ++at;
+                              if (at == count) {
+                                if (count == static_cast<int>(node.size())) {
+                                  complete = false;
+                                  break;
+                                }
+                                node[count] = mf.node[j];
+                                w[count++] = 0;
+                              }
+                              w[at] += mf.integral[corner][j];
+                              total += mf.integral[corner][j];
+                            }
+                          }
+                          if (!complete || support == 0 || !(total > 0)) continue;
+                          int kept = 0;
+                          double sum = 0;
+                          for (int j = 0; j < count; ++j)
+                            if (std::abs(w[j]) > kMortarDrop * total) {
+                              node[kept] = node[j];
+                              w[kept++] = w[j];
+                              sum += w[j];
+                            }
+                          if (kept == 0 || kept > kMaxMasters) continue;
+                          cp.masters = kept;
+                          for (int j = 0; j < kept; ++j) {
+                            cp.master_node[j] = node[j];
+                            cp.N[j] = w[j] / sum;
+                          }
+                        }
+                      });
   }
 }
 

@@ -36,8 +36,8 @@
 #include <cstdint>
 
 #include "contact/contact.hpp"
-#include "model/parallel_region.hpp"
 #include "contact/contact_laws.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 namespace {
@@ -206,7 +206,8 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   parallel_contacts(cps.size(), [&](std::size_t k) {
     std::atomic_ref<std::uint8_t>(mark[cps[k].node]).store(1, std::memory_order_relaxed);
     for (int i = 0; i < cps[k].masters; ++i)
-      std::atomic_ref<std::uint8_t>(mark[cps[k].master_node[i]]).store(1, std::memory_order_relaxed);
+      std::atomic_ref<std::uint8_t>(mark[cps[k].master_node[i]])
+          .store(1, std::memory_order_relaxed);
   });
   nodes.resize(s.size());
   const ParallelRegion timed_scan;
@@ -351,7 +352,8 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
           const ParallelRegion timed;  // model/parallel_region.hpp
           tbb::parallel_for(tbb::blocked_range<int>(0, count, 128),
                             [&](const tbb::blocked_range<int>& rg) {
-                              for (int j = rg.begin(); j < rg.end(); ++j) update_contact(members[j]);
+                              for (int j = rg.begin(); j < rg.end(); ++j)
+                                update_contact(members[j]);
                             });
         }
       }

@@ -16,6 +16,7 @@
 #include "mesh/mesh_generators.hpp"
 #include "mesh/mesh_readers.hpp"
 #include "model/boundary.hpp"
+#include "model/parallel_fill.hpp"
 #include "setup/memory_estimate.hpp"
 #include "setup/setup_parts.hpp"
 
@@ -191,20 +192,25 @@ Model build_model(const SceneDef& def) {
   }
 
   check_model_memory(def, meshes);
+  // The node arrays sized and zeroed in parallel (model/parallel_fill.hpp).
+  const auto n_nodes = static_cast<std::size_t>(nodes);
   m.state.resize(nodes);
-  m.info.X.assign(nodes, Vec3::Zero());
-  m.info.body.assign(nodes, 0);
-  m.info.constraint.assign(nodes, {0, 0, 0});
-  m.info.prescribed.assign(nodes, Vec3::Zero());
+  parallel_assign(m.info.X, n_nodes, Vec3(Vec3::Zero()));
+  m.info.body.assign(n_nodes, 0);
+  m.info.constraint.assign(n_nodes, {0, 0, 0});
+  parallel_assign(m.info.prescribed, n_nodes, Vec3(Vec3::Zero()));
   for (std::size_t bi = 0; bi < def.bodies.size(); ++bi) {
     Body& body = m.bodies[bi];
     if (body.type == BodyType::surface) continue;
     const BodyDef& bd = def.bodies[bi];
     const Mesh& mesh = meshes[bi];
-    for (int i = 0; i < body.node_count; ++i) {
-      m.info.X[body.first_node + i] = mesh.nodes[i];
-      m.info.body[body.first_node + i] = static_cast<int>(bi);
-    }
+    tbb::parallel_for(tbb::blocked_range<int>(0, body.node_count, 8192),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int i = r.begin(); i < r.end(); ++i) {
+                          m.info.X[body.first_node + i] = mesh.nodes[i];
+                          m.info.body[body.first_node + i] = static_cast<int>(bi);
+                        }
+                      });
     if (body.ball_radius > 0) continue;  // no elements
     int mat = -1;
     for (std::size_t k = 0; k < def.materials.size(); ++k)
@@ -275,8 +281,8 @@ Model build_model(const SceneDef& def) {
   for (const auto& b : m.batches)
     for (std::size_t k = 0; k < b.conn.size(); ++k)
       m.corner_of_node[fill[b.conn[k]]++] = b.corner_offset + k;
-  m.corner_f_int.assign(corners, Vec3::Zero());
-  m.corner_f_hg.assign(corners, Vec3::Zero());
+  parallel_assign(m.corner_f_int, corners, Vec3(Vec3::Zero()));
+  parallel_assign(m.corner_f_hg, corners, Vec3(Vec3::Zero()));
 
   // Constraints. Axisymmetric: nodes on the axis (x = 0) cannot move radially.
   if (def.dimension == Dimension::axisymmetric)
