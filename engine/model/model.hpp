@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "geometry/analytic_surface.hpp"
+#include "geometry/motion_law.hpp"
 #include "material_model.hpp"
 #include "mesh/mesh.hpp"
 #include "scene/scene_def.hpp"
@@ -233,6 +234,15 @@ struct Probe {
   }
 };
 
+// A boundary condition's or a surface's `motion: {table}` / `{rotation}`
+// (geometry/motion_law.hpp): each step prescribes its nodes' v^{n+1/2}, or
+// the surface's velocity, from it (step/prescribed_motion.cpp).
+struct PrescribedMotion {
+  MotionLaw law;
+  std::vector<int> nodes;  // every component of these is prescribed; empty for a surface
+  int surface = -1;        // the surface body it moves, or -1
+};
+
 struct Model {
   SceneDef def;
   Dimension dimension = Dimension::three_d;
@@ -246,6 +256,7 @@ struct Model {
   std::vector<RigidBody> rigid;    // the free rigid bodies
   std::vector<Probe> probes;       // output.probes, in the scene's order
   std::vector<int> rigid_of_node;  // per node: its index in `rigid`, or -1
+  std::vector<PrescribedMotion> motions;  // in the scene's order
   Vec3 gravity = Vec3::Zero();
 
   // The impulses of the last step's coupled contacts, by (pair, slave node),

@@ -233,10 +233,10 @@ bool Simulation::step() {
   if (!forces_ready_) check_ = compute_internal_forces(model_, st.dt_prev, element_workspace_);
   forces_ready_ = false;
   lap(0);
-  apply_loads(model_);
-  lap(1);
   st.dt_next = choose_step();
   st.dt_n = st.step == 0 ? 0.5 * st.dt_next : 0.5 * (st.dt_prev + st.dt_next);
+  apply_loads(model_, st);  // prescribed motion needs dt_next
+  lap(1);
   body_search_.detect_penalty(model_, penalty_contacts_);
   apply_penalty_contacts(model_, st, penalty_contacts_);
   lap(3);
@@ -316,8 +316,7 @@ void Simulation::advance() {
   advance_positions(model_, st);
   for (Body& b : model_.bodies)
     if (b.type == BodyType::surface) b.surface.offset += st.dt_next * b.velocity;
-  const double remaining = model_.def.end_time - st.t;
-  st.t = remaining <= st.dt_next * (1 + 1e-9) ? model_.def.end_time : st.t + st.dt_next;
+  st.t = next_time(model_, st);
   st.dt_prev = st.dt_next;
   ++st.step;
 }

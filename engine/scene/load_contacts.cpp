@@ -49,7 +49,7 @@ ContactDef SceneReader::read_contact(const Value& v) {
 // ----------------------------------------------------- boundary conditions
 
 BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
-  const Map m(v, {"nodes", "fix", "velocity"});
+  const Map m(v, {"nodes", "fix", "velocity", "motion"});
   BoundaryConditionDef bc;
   bc.where = v.where();
   NodeSelectDef& sel = bc.nodes;
@@ -89,8 +89,21 @@ BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
 
   const auto fix = m.find("fix");
   const auto velocity = m.find("velocity");
+  const auto motion = m.find("motion");
   if (fix && velocity) velocity->fail("give fix or velocity, not both");
-  if (!fix && !velocity) m.fail("give fix: [x, y, z] (a subset) or velocity: [vx, vy, vz]");
+  if (fix && motion) motion->fail("give fix or motion, not both (a motion prescribes every component)");
+  if (!fix && !velocity && !motion)
+    m.fail(
+        "give fix: [x, y, z] (a subset), velocity: [vx, vy, vz] or motion: {table | rotation}");
+  if (motion) {
+    const Map forms(*motion, {"table", "rotation"}, "for a boundary condition's motion");
+    if (forms.entries().empty())
+      forms.fail("give table: [[t, vx, vy, vz], ...] or rotation: {point, axis, angular_velocity}");
+    read_motion_law(bc.motion, forms);
+    bc.motion.where = motion->where();
+    if (bc.motion.kind == MotionDef::Kind::table && velocity)
+      velocity->fail("a table gives the velocity: give motion: {table} or velocity, not both");
+  }
   if (fix) {
     if (!fix->is_list() || fix->items().empty())
       fix->fail("expected the components to fix, e.g. [x, y], got " + fix->shown());

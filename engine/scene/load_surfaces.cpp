@@ -19,12 +19,21 @@ void SceneReader::read_surface(BodyDef& b, const Value& v) {
   if (motion->is_scalar()) {
     if (motion->scalar() == "free")
       motion->fail(
-          "free is for rigid bodies (type: rigid); a surface is fixed or {velocity: [..]}");
+          "free is for rigid bodies (type: rigid); a surface is fixed, {velocity: [..]} or "
+          "{table: [..]}");
     motion->choice("motion", {"fixed"});
     b.motion.kind = MotionDef::Kind::fixed;
     return;
   }
-  const Map moving(*motion, {"velocity"}, "for a surface's motion");
+  const Map moving(*motion, {"velocity", "table", "rotation"}, "for a surface's motion");
+  if (moving.entries().empty())
+    moving.fail("give velocity: [..], table: [[t, vx, vy, vz], ...] or rotation: {..}");
+  const bool law = read_motion_law(b.motion, moving);
+  if (b.motion.kind == MotionDef::Kind::rotation)
+    moving.get("rotation").fail(
+        "rotation of a surface is not implemented yet (implemented: velocity, table; a "
+        "boundary condition's motion takes a rotation)");
+  if (law) return;
   b.motion.kind = MotionDef::Kind::velocity;
   b.motion.velocity = bounded_vector(moving.get("velocity"), ranges::kSpeed);
 }

@@ -135,10 +135,17 @@ struct ShapeDef {
   SourceRef where;
 };
 
+// A body's motion (fixed | {velocity} | free), or a boundary condition's or
+// surface's `motion: {table}` / `{rotation}` (SCENE.md, second wave;
+// geometry/motion_law.hpp has the kinematics).
 struct MotionDef {
-  enum class Kind { fixed, velocity, free };
+  enum class Kind { fixed, velocity, free, table, rotation };
   Kind kind = Kind::fixed;
-  Vec3 velocity = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();  // velocity; rotation: the axis point's (zero if not given)
+  std::vector<std::array<double, 4>> table;  // table: [t, vx, vy, vz], t strictly increasing
+  Vec3 point = Vec3::Zero();                  // rotation: a point of the axis
+  Vec3 axis = Vec3::UnitZ();                  // rotation: unit after loading
+  double angular_velocity = 0;                // rotation (rad/s, right-handed about axis)
   SourceRef where = {};
 };
 
@@ -183,6 +190,9 @@ struct BoundaryConditionDef {
   std::array<bool, 3> fix{false, false, false};
   bool has_velocity = false;
   Vec3 velocity = Vec3::Zero();
+  // motion: {table} or {rotation} (kind table | rotation), else kind fixed
+  // (none); with a rotation, `velocity` is the axis point's.
+  MotionDef motion;
   SourceRef where;
 };
 

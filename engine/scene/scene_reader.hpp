@@ -1,7 +1,7 @@
 // The scene reader's internals, shared by the files that read one section
 // each (scene_loader.cpp: the root, time step and bulk viscosity;
 // load_materials.cpp, load_bodies.cpp, load_surfaces.cpp, load_contacts.cpp
-// (contacts and boundary conditions), load_output.cpp). Private to scene/.
+// (contacts and boundary conditions), load_motion.cpp, load_output.cpp). Private to scene/.
 #pragma once
 
 #include <algorithm>
@@ -75,6 +75,10 @@ class SceneReader {
   void check_axisymmetric_placement(const BodyDef& b, const Value& mesh);
   void read_surface(BodyDef& b, const Value& v);
   void read_shape(ShapeDef& shape, const Map::Entry& entry);
+  // load_motion.cpp: motion: {table} | {rotation} (SCENE.md, second wave).
+  bool read_motion_law(MotionDef& motion, const Map& m);
+  void read_motion_table(MotionDef& motion, const Value& v);
+  void read_motion_rotation(MotionDef& motion, const Value& v);
   ContactDef read_contact(const Value& v);
   BoundaryConditionDef read_boundary_condition(const Value& v);
   void read_output(const Map& root);

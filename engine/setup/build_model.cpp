@@ -22,6 +22,19 @@
 namespace impact {
 namespace {
 
+// A motion as written (table or rotation) as the law the step follows;
+// `velocity`: a rotation's axis point's velocity (a spiral), if given.
+MotionLaw motion_law(const MotionDef& d, const Vec3& velocity) {
+  MotionLaw law;
+  law.kind = d.kind == MotionDef::Kind::table ? MotionLaw::Kind::table : MotionLaw::Kind::rotation;
+  law.table = d.table;
+  law.point = d.point;
+  law.axis = d.axis;
+  law.angular_velocity = d.angular_velocity;
+  law.velocity = velocity;
+  return law;
+}
+
 // The probes of output.probes as indices and enums (the loader has checked
 // the names and quantities against the scene).
 std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& defs) {
@@ -184,6 +197,10 @@ Model build_model(const SceneDef& def) {
     } else if (bd.type == "surface") {
       body.surface = make_surface(bd.shape);
       if (bd.motion.kind == MotionDef::Kind::velocity) body.velocity = bd.motion.velocity;
+      if (bd.motion.kind == MotionDef::Kind::table) {
+        m.motions.push_back({motion_law(bd.motion, Vec3::Zero()), {}, static_cast<int>(bi)});
+        body.velocity = m.motions.back().law.velocity_at(Vec3::Zero(), 0.0);
+      }
     } else {
       throw SceneError(bd.where, "body type '" + bd.type + "' is not implemented");
     }
@@ -284,8 +301,36 @@ Model build_model(const SceneDef& def) {
       if (m.info.X[i].x() == 0.0) m.info.constraint[i][0] = 1;
   if (def.dimension != Dimension::three_d)
     for (int i = 0; i < nodes; ++i) m.info.constraint[i][2] = 1;  // 2D: z stays 0
-  for (const auto& bc : def.boundary_conditions) {
-    for (int i : select_nodes(m, bc.nodes, groups)) {
+  // A node that a motion holds is held by no other boundary condition
+  // (which would win would depend on the order of the list).
+  std::vector<int> held_by(nodes, -1);
+  for (std::size_t c = 0; c < def.boundary_conditions.size(); ++c) {
+    const auto& bc = def.boundary_conditions[c];
+    const bool law = bc.motion.kind == MotionDef::Kind::table ||
+                     bc.motion.kind == MotionDef::Kind::rotation;
+    const std::vector<int> selected = select_nodes(m, bc.nodes, groups);
+    for (int i : selected) {
+      const int other = held_by[i];
+      if (other >= 0 && (law || def.boundary_conditions[other].motion.kind != MotionDef::Kind::fixed))
+        throw SceneError(law ? bc.motion.where : def.boundary_conditions[other].motion.where,
+                         "node " + std::to_string(i - m.bodies[m.info.body[i]].first_node) +
+                             " of body '" + m.bodies[m.info.body[i]].name +
+                             "' is held by boundary_conditions." + std::to_string(other) + " and " +
+                             std::to_string(c) +
+                             ": a node with a motion takes no other boundary condition");
+      held_by[i] = static_cast<int>(c);
+    }
+    if (law) {
+      m.motions.push_back({motion_law(bc.motion, bc.velocity), selected, -1});
+      for (int i : selected)
+        for (int k = 0; k < 3; ++k) {
+          if (def.dimension != Dimension::three_d && k == 2) continue;
+          m.info.constraint[i][k] = 2;
+          m.info.prescribed[i][k] = m.motions.back().law.velocity_at(m.info.X[i], 0.0)[k];
+        }
+      continue;
+    }
+    for (int i : selected) {
       for (int k = 0; k < 3; ++k) {
         if (bc.has_velocity) {
           if (def.dimension != Dimension::three_d && k == 2) continue;

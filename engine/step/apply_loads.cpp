@@ -1,5 +1,6 @@
 // External forces at x^n (DESIGN.md stage 2): gravity, f = m g on every node
-// of a deformable body. Tractions and pressure loads come with their issue.
+// of a deformable body; then prescribed motion (prescribe_motion.cpp).
+// Tractions and pressure loads come with their issue.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -8,7 +9,7 @@
 
 namespace impact {
 
-void apply_loads(Model& m) {
+void apply_loads(Model& m, const StepTimes& st) {
   const Vec3 g = m.gravity;
   auto& s = m.state;
   {
@@ -17,6 +18,7 @@ void apply_loads(Model& m) {
       for (int i = r.begin(); i < r.end(); ++i) s.f_ext[i] = s.mass[i] * g;
     });
   }
+  prescribe_motion(m, st);
 }
 
 }  // namespace impact

@@ -12,9 +12,22 @@
 
 namespace impact {
 
-// f_ext: gravity (and, later, tractions). Constraint reactions are added by
-// predict_velocities, which knows the velocity the constraint must reach.
-void apply_loads(Model& m);
+// f_ext: gravity (and, later, tractions), and the velocities that
+// motion: {table | rotation} prescribes over the step to come
+// (prescribe_motion). Constraint reactions are added by predict_velocities,
+// which knows the velocity the constraint must reach. Needs st.dt_next.
+void apply_loads(Model& m, const StepTimes& st);
+
+// The prescribed v^{n+1/2} of the nodes a motion holds and the velocity of
+// a surface with a table (prescribe_motion.cpp).
+void prescribe_motion(Model& m, const StepTimes& st);
+
+// t^{n+1}: t^n + dt_{n+1/2}, or end_time when that is within rounding of it
+// (the last step ends exactly on end_time).
+inline double next_time(const Model& m, const StepTimes& st) {
+  const double remaining = m.def.end_time - st.t;
+  return remaining <= st.dt_next * (1 + 1e-9) ? m.def.end_time : st.t + st.dt_next;
+}
 
 // v* = v^{n-1/2} + dt_n M^{-1} (f_ext + f_contact - f_int - f_hg), f_contact
 // holding the penalty forces of the step; constrained components
