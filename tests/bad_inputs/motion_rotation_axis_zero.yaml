@@ -1,0 +1,40 @@
+# bad input: a rotation about a zero axis
+# line: 37
+# key: boundary_conditions.0.motion.rotation.axis
+# message: must not be zero (it is a direction)
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: box
+      size: [0.01, 0.01, 0.04]
+      cells: [1, 1, 4]
+      origin: [0, 0, 1.0e-7]
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+boundary_conditions:
+  - nodes: {body: bar, box: [[-1, -1, 0.04], [1, 1, 1]]}
+    motion:
+      rotation: {point: [0, 0, 0], axis: [0, 0, 0], angular_velocity: 10.0}
+output:
+  frames: 2
+  history_interval: 1.0e-7

@@ -1,0 +1,43 @@
+# bad input: rows of a table not increasing in t
+# line: 40
+# key: boundary_conditions.0.motion.table.2.0
+# message: t must increase from row to row (2e-07 then 2e-07)
+end_time: 1.0e-6
+time_step:
+  cfl: 0.9
+materials:
+  al:
+    model: elastic
+    density: 2700
+    young: 70.0e9
+    poisson: 0.3
+bodies:
+  - name: bar
+    type: deformable
+    material: al
+    mesh:
+      generate: box
+      size: [0.01, 0.01, 0.04]
+      cells: [1, 1, 4]
+      origin: [0, 0, 1.0e-7]
+    element: hex8
+    initial_velocity: [0, 0, -10.0]
+  - name: wall
+    type: surface
+    shape:
+      plane:
+        point: [0, 0, 0]
+        normal: [0, 0, 1]
+contacts:
+  - pair: [bar, wall]
+    friction: 0.0
+boundary_conditions:
+  - nodes: {body: bar, box: [[-1, -1, 0.04], [1, 1, 1]]}
+    motion:
+      table:
+        - [0, 0, 0, 0]
+        - [2.0e-7, 0, 0, -1.0]
+        - [2.0e-7, 0, 0, -2.0]
+output:
+  frames: 2
+  history_interval: 1.0e-7
