@@ -35,7 +35,7 @@ void prescribe_motion(Model& m, const StepTimes& st) {
     }
     const int n = static_cast<int>(pm.nodes.size());
     const ParallelRegion timed;  // model/parallel_region.hpp
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 1024), [&](const tbb::blocked_range<int>& r) {
       for (int k = r.begin(); k < r.end(); ++k) {
         const int i = pm.nodes[k];
         const Vec3 target = f.R * m.info.X[i] + f.shift;

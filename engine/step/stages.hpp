@@ -23,9 +23,12 @@ void apply_loads(Model& m, const StepTimes& st);
 void prescribe_motion(Model& m, const StepTimes& st);
 
 // t^{n+1}: t^n + dt_{n+1/2}, or end_time when that is within rounding of it
-// (the last step ends exactly on end_time).
+// (the last step ends exactly on end_time). At end_time (the final step,
+// Simulation::step's test, whose v^{n+1/2} serves only v^n) time runs on:
+// a prescribed motion would otherwise stop dead for the final kinetic energy.
 inline double next_time(const Model& m, const StepTimes& st) {
   const double remaining = m.def.end_time - st.t;
+  if (remaining <= 1e-12 * m.def.end_time) return st.t + st.dt_next;
   return remaining <= st.dt_next * (1 + 1e-9) ? m.def.end_time : st.t + st.dt_next;
 }
 

@@ -173,6 +173,38 @@ contacts:
 )");
 }
 
+// motion: {table} (SCENE.md, second wave): the top pressed then dragged by
+// a table, the ground sliding under it by another; the law follows from t
+// and x^n, so the checkpoint needs nothing new, and the resumed run must be
+// bitwise the uninterrupted one across the table's corners.
+TEST(Checkpoint, TableMotionOnNodesAndSurface) {
+  expect_resume_bitwise("table", std::string(R"(
+end_time: 20.0e-6
+materials:
+  al: {model: elastic, density: 2700, young: 70.0e9, poisson: 0.33}
+bodies:
+  - name: block
+    type: deformable
+    material: al
+    mesh: {generate: box, size: [0.012, 0.012, 0.012], cells: [6, 6, 6], origin: [0, 0, 1.0e-7]}
+    element: hex8
+  - name: ground
+    type: surface
+    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
+    motion: {table: [[0, 0, 0, 0], [7.0e-6, 3.0, 0, 0], [1.3e-5, -2.0, 1.0, 0]]}
+contacts:
+  - {pair: [block, ground], friction: 0.3}
+boundary_conditions:
+  - nodes: {body: block, box: [[-1, -1, 0.012], [1, 1, 1]]}
+    motion: {table: [[0, 0, 0, -2.0], [5.0e-6, 0, 0, -2.0], [1.1e-5, 4.0, 0, 0], [1.6e-5, 0, 1.0, 0]]}
+)") + kOutput + R"(
+  checkpoint_interval: 6.6667e-6
+  probes:
+    - {body: block, quantity: position}
+    - {pair: [block, ground], quantity: tangential_force}
+)");
+}
+
 TEST(Checkpoint, TwoBodiesMortarAndPlasticity) {
   expect_resume_bitwise("bodies", std::string(R"(
 end_time: 30.0e-6
