@@ -8,6 +8,14 @@ the order of study.csv). Usage:
                                   contact work and their total (with the
                                   hourglass energy: the balance of
                                   REFERENCES.md) against time, each method
+  plot_seeds.py spiral OUT PNG    one run (spiral.yaml): the contact force's
+                                  normal and tangential parts against time,
+                                  and the sliding path of the bottom line's
+                                  nodes over the trough (from the frames)
+  plot_seeds.py rubber OUT PNG    a study (rubber.yaml): shear force against
+                                  the drive's shear displacement per
+                                  material and mu, and the blocking load
+                                  (the largest shear force) against mu
 Runs with Debian's /usr/bin/python3 (matplotlib)."""
 import csv
 import sys
@@ -74,8 +82,62 @@ def plate(out, png):
     fig.savefig(png, dpi=80)
 
 
+def history(path):
+    with open(path, newline="") as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def bottom_paths(out, body):
+    """x, y (mm) over the frames of the nodes of `body` on its lowest line
+    (z within 1 um of the minimum at t = 0), one path per node."""
+    import xml.etree.ElementTree as ET
+
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    files = [d.get("file") for d in ET.parse(f"{out}/{body}.pvd").iter("DataSet")]
+    frames = []
+    for name in files:
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(f"{out}/{name}")
+        reader.Update()
+        frames.append(vtk_to_numpy(reader.GetOutput().GetPoints().GetData()))
+    z0 = frames[0][:, 2]
+    line = [i for i in range(len(z0)) if z0[i] < z0.min() + 1e-6]
+    line.sort(key=lambda i: frames[0][i, 1])
+    return [([1e3 * f[i, 0] for f in frames], [1e3 * f[i, 1] for f in frames]) for i in line]
+
+
+def spiral(out, png):
+    rows = history(f"{out}/history.csv")
+    t = [1e3 * r["time"] for r in rows]
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
+    ax.plot(t, column(rows, "half~trough.fn"), lw=2, label="normal part fn")
+    ax.plot(t, column(rows, "half~trough.ft"), lw=2, label="tangential part |ft| (vector sum)")
+    ax.plot(t, [0.3 * r["half~trough.fn"] for r in rows], ":", color="black", lw=1,
+            label="mu fn (mu = 0.3)")
+    ax.set_xlabel("time (ms)")
+    ax.set_ylabel("contact force (N)")
+    ax.set_title("contact force, half~trough", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    for k, (x, y) in enumerate(bottom_paths(out, "half")):
+        bx.plot(x, y, "-", lw=1, color="C%d" % (k % 10))
+        bx.plot(x[-1:], y[-1:], "o", ms=3, color="C%d" % (k % 10))
+    bx.plot([1e3 * r["half.cx"] for r in rows], [1e3 * r["half.cy"] for r in rows], "--",
+            color="black", lw=1.5, label="centre of mass")
+    bx.set_xlabel("x, across the trough (mm)")
+    bx.set_ylabel("y, along the trough (mm)")
+    bx.set_title("sliding path of the bottom line's nodes (dots: t end)", fontsize=10)
+    bx.set_aspect("equal", adjustable="datalim")
+    bx.grid(alpha=0.3)
+    bx.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=72)
+
+
 if __name__ == "__main__":
-    kinds = {"coulomb": coulomb, "plate": plate}
+    kinds = {"coulomb": coulomb, "plate": plate, "spiral": spiral}
     if len(sys.argv) != 4 or sys.argv[1] not in kinds:
         sys.exit(__doc__)
     kinds[sys.argv[1]](sys.argv[2], sys.argv[3])
