@@ -136,8 +136,62 @@ def spiral(out, png):
     fig.savefig(png, dpi=72)
 
 
+def table_displacement(rows, t, k):
+    """The integral from 0 to t of component k of a motion table (linear
+    between rows, the end rows held): the drive's displacement."""
+    pts = [(r[0], r[1 + k]) for r in rows]
+    total = 0.0
+    for (t0, v0), (t1, v1) in zip(pts, pts[1:]):
+        if t <= t0:
+            break
+        b = min(t, t1)
+        vb = v0 + (v1 - v0) * (b - t0) / (t1 - t0)
+        total += 0.5 * (b - t0) * (v0 + vb)
+    if t > pts[-1][0]:
+        total += (t - pts[-1][0]) * pts[-1][1]
+    return total
+
+
+def rubber(out, png):
+    import yaml
+
+    with open(f"{out}/../rubber_block.yaml") as f:
+        table = yaml.safe_load(f)["boundary_conditions"][0]["motion"]["table"]
+    with open(f"{out}/study.csv", newline="") as f:
+        study = list(csv.DictReader(f))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
+    blocking = {}
+    for r in study:
+        rows = history(f"{out}/runs/{int(r['run']):03d}/history.csv")
+        mat, mu = r["bodies.0.material"], float(r["contacts.0.friction"])
+        d = [1e3 * table_displacement(table, h["time"], 0) for h in rows]
+        ft = column(rows, "block~ground.ft")
+        style = "-" if mat == "mooney" else "--"
+        colour = "C%d" % int(round(mu / 0.2))
+        ax.plot(d, ft, style, color=colour, lw=1.5, label=f"{mat}, mu {mu:g}")
+        peak = max(range(len(ft)), key=lambda i: ft[i])
+        blocking.setdefault(mat, []).append((mu, ft[peak], mu * rows[peak]["block~ground.fn"]))
+    ax.set_xlabel("shear displacement of the top (mm)")
+    ax.set_ylabel("shear force, block~ground.ft (N)")
+    ax.set_title("press 0.5 mm, then shear (solid: Mooney-Rivlin, dashed: Ogden)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    for (mat, pts), marker in zip(sorted(blocking.items()), ["o", "s"]):
+        pts.sort()
+        bx.plot([p[0] for p in pts], [p[1] for p in pts], marker + "-", label=f"{mat}: blocking load")
+        bx.plot([p[0] for p in pts], [p[2] for p in pts], marker + ":", color="gray",
+                label=f"{mat}: mu fn at that time")
+    bx.set_xlabel("friction coefficient mu")
+    bx.set_ylabel("blocking load, max ft (N)")
+    bx.set_title("blocking load against mu", fontsize=10)
+    bx.grid(alpha=0.3)
+    bx.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=72)
+
+
 if __name__ == "__main__":
-    kinds = {"coulomb": coulomb, "plate": plate, "spiral": spiral}
+    kinds = {"coulomb": coulomb, "plate": plate, "spiral": spiral, "rubber": rubber}
     if len(sys.argv) != 4 or sys.argv[1] not in kinds:
         sys.exit(__doc__)
     kinds[sys.argv[1]](sys.argv[2], sys.argv[3])
