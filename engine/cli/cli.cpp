@@ -266,6 +266,11 @@ void describe(const Simulation& sim, std::ostream& out) {
     out << ", density " << fmt(md.density) << " kg/m3, "
         << "wave speed " << fmt(materials::reference_wave_speed(m.materials[k])) << " m/s\n";
   }
+  auto vec = [](const Vec3& v) {
+    std::string t = "(";
+    t.append(fmt(v.x())).append(", ").append(fmt(v.y())).append(", ").append(fmt(v.z()));
+    return t.append(")");
+  };
   out << "bodies\n";
   for (const Body& b : m.bodies) {
     out << "  " << b.name << ": " << body_type_name(b.type);
@@ -285,11 +290,6 @@ void describe(const Simulation& sim, std::ostream& out) {
           << " kg";
     } else {
       const AnalyticSurface& sf = b.surface;
-      auto vec = [](const Vec3& v) {
-        std::string t = "(";
-        t.append(fmt(v.x())).append(", ").append(fmt(v.y())).append(", ").append(fmt(v.z()));
-        return t.append(")");
-      };
       switch (sf.kind) {
         case AnalyticSurface::Kind::plane:
           out << ", plane through " << vec(sf.point) << " normal " << vec(sf.normal);
@@ -307,9 +307,26 @@ void describe(const Simulation& sim, std::ostream& out) {
               << " normal " << vec(sf.normal) << " curvature " << fmt(sf.curvature);
           break;
       }
-      if (b.velocity.squaredNorm() > 0) out << ", moving at " << vec(b.velocity) << " m/s";
+      const auto law = std::find_if(m.motions.begin(), m.motions.end(), [&](const PrescribedMotion& pm) {
+        return pm.surface == static_cast<int>(&b - m.bodies.data());
+      });
+      if (law != m.motions.end())
+        out << ", moving by a velocity table of " << law->law.table.size() << " rows";
+      else if (b.velocity.squaredNorm() > 0)
+        out << ", moving at " << vec(b.velocity) << " m/s";
     }
     out << "\n";
+  }
+  for (const PrescribedMotion& pm : m.motions) {
+    if (pm.surface >= 0) continue;
+    const int body = m.info.body[pm.nodes.front()];
+    out << "motion     " << pm.nodes.size() << " nodes of " << m.bodies[body].name << ": ";
+    if (pm.law.kind == MotionLaw::Kind::table)
+      out << "velocity table of " << pm.law.table.size() << " rows\n";
+    else
+      out << "rotation " << fmt(pm.law.angular_velocity) << " rad/s about " << vec(pm.law.axis)
+          << " through " << vec(pm.law.point) << ", the point moving at " << vec(pm.law.velocity)
+          << " m/s\n";
   }
   out << "contacts\n";
   if (m.contacts.empty()) out << "  none\n";
