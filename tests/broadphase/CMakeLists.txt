@@ -1,2 +1,3 @@
 impact_add_test(test_broadphase_boundary_extraction test_boundary_extraction.cpp impact_broadphase)
 impact_add_test(test_broadphase_candidate_search test_candidate_search.cpp impact_broadphase)
+impact_add_test(test_broadphase_facet_tree test_facet_tree.cpp impact_broadphase fcl TBB::tbb)
