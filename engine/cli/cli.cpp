@@ -246,7 +246,9 @@ std::string frames_notice(const Simulation& sim) {
          " frames will be written (fewer than requested)";
 }
 
-void describe(const Simulation& sim, std::ostream& out) {
+// `check` ends after this: the wall-time calibration steps `sim` itself
+// (no copy: on a 1M-element model the copy doubled the peak memory).
+void describe(Simulation& sim, std::ostream& out) {
   const Model& m = sim.model();
   const SceneDef& d = m.def;
   out << "scene      " << d.file << (d.title.empty() ? "" : "  (" + d.title + ")") << "\n";
@@ -358,15 +360,16 @@ void describe(const Simulation& sim, std::ostream& out) {
   // The measured peak of a run (setup/memory_estimate.hpp), the figure
   // build_model() refuses a model larger than memory by.
   const double bytes = model_bytes(m);
-  // Wall time: a short calibration run on a copy of the model (no outputs):
-  // the first steps, at most 20 or about half a second; not when the copy
-  // would not fit beside the model.
+  // What the checkpoint size line below reports: the state at t = 0,
+  // before the calibration steps it.
+  const double checkpoint_mib =
+      d.output.checkpoint_interval > 0 ? sim.checkpoint_bytes() / 1048576.0 : 0.0;
   const double memory = machine_memory_bytes();
-  if (memory > 0 && 2 * bytes > memory) {
-    out << "wall time  not estimated (the calibration run needs a copy of the model, "
-        << memory_text(bytes) << ", and this machine has " << memory_text(memory) << ")\n";
-  } else {
-    Simulation cal(m, RunOptions{"", true, false, 0});
+  // Wall time: a short calibration run of the model itself (no outputs:
+  // the writer is made by run(), which check never calls): the first
+  // steps, at most 20 or about half a second.
+  {
+    Simulation& cal = sim;
     const auto t0 = std::chrono::steady_clock::now();
     int steps = 0;
     double wall = 0;
@@ -390,7 +393,7 @@ void describe(const Simulation& sim, std::ostream& out) {
       << fmt(bytes / 1048576.0, 3) << " MiB (this machine: " << memory_text(memory) << ")\n";
   if (const double every = d.output.checkpoint_interval; every > 0)
     out << "checkpoints every " << fmt(every) << " s of simulated time (" << std::floor(d.end_time / every)
-        << " in the run), each " << fmt(sim.checkpoint_bytes() / 1048576.0, 3)
+        << " in the run), each " << fmt(checkpoint_mib, 3)
         << " MiB, the latest kept as checkpoint.bin\n";
 }
 
