@@ -368,26 +368,23 @@ void describe(Simulation& sim, std::ostream& out) {
   // Wall time: a short calibration run of the model itself (no outputs:
   // the writer is made by run(), which check never calls): the first
   // steps, at most 20 or about half a second.
-  {
-    Simulation& cal = sim;
-    const auto t0 = std::chrono::steady_clock::now();
-    int steps = 0;
-    double wall = 0;
-    while (steps < 20 && wall < 0.5 && cal.step()) {
-      ++steps;
-      wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    if (steps > 0) {
-      const double per_step = wall / steps;
-      out << "wall time  at least about " << fmt(per_step * std::ceil(d.end_time / dt), 3)
-          << " s (";
-      if (m.element_count() > 0)
-        out << fmt(per_step * 1e6 / m.element_count(), 3) << " us per element-cycle";
-      else
-        out << fmt(per_step * 1e6, 3) << " us per step";
-      out << " over " << steps << " calibration steps, " << tbb::info::default_concurrency()
-          << " threads available)\n";
-    }
+  const auto t0 = std::chrono::steady_clock::now();
+  int steps = 0;
+  double wall = 0;
+  while (steps < 20 && wall < 0.5 && sim.step()) {
+    ++steps;
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (steps > 0) {
+    const double per_step = wall / steps;
+    out << "wall time  at least about " << fmt(per_step * std::ceil(d.end_time / dt), 3)
+        << " s (";
+    if (m.element_count() > 0)
+      out << fmt(per_step * 1e6 / m.element_count(), 3) << " us per element-cycle";
+    else
+      out << fmt(per_step * 1e6, 3) << " us per step";
+    out << " over " << steps << " calibration steps, " << tbb::info::default_concurrency()
+        << " threads available)\n";
   }
   out << "elements   " << m.element_count() << ", nodes " << m.state.size() << ", memory about "
       << fmt(bytes / 1048576.0, 3) << " MiB (this machine: " << memory_text(memory) << ")\n";

@@ -57,9 +57,8 @@ constexpr int kParallelColour = 256;
 // A slave node and its masters: the most nodes one contact touches.
 constexpr std::size_t kNodesPerContact = 1 + kMaxMasters;
 
-// f(k) for k in [0, n), in parallel (a range below the grain runs in line),
-// timed as a parallel region (model/parallel_region.hpp). For loops whose
-// iterations write only their own k's slots.
+// The largest f(k) for k in [0, n), in parallel (max is exact in any
+// order), timed as a parallel region (model/parallel_region.hpp).
 template <class F>
 double parallel_max(std::size_t n, const F& f) {
   const ParallelRegion timed;
@@ -72,6 +71,9 @@ double parallel_max(std::size_t n, const F& f) {
       [](double a, double b) { return std::max(a, b); });
 }
 
+// f(k) for k in [0, n), in parallel (a range below the grain runs in line),
+// timed as a parallel region. For loops whose iterations write only their
+// own k's slots.
 template <class F>
 void parallel_contacts(std::size_t n, const F& f) {
   const ParallelRegion timed;
@@ -210,21 +212,23 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
           .store(1, std::memory_order_relaxed);
   });
   nodes.resize(s.size());
-  const ParallelRegion timed_scan;
-  const int marked = tbb::parallel_scan(
-      tbb::blocked_range<int>(0, s.size(), 4096), 0,
-      [&](const tbb::blocked_range<int>& r, int sum, bool final) {
-        for (int i = r.begin(); i < r.end(); ++i) {
-          if (!mark[i]) continue;
-          if (final) {
-            slot_of[i] = sum;
-            nodes[sum] = i;
+  const int marked = [&] {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    return tbb::parallel_scan(
+        tbb::blocked_range<int>(0, s.size(), 4096), 0,
+        [&](const tbb::blocked_range<int>& r, int sum, bool final) {
+          for (int i = r.begin(); i < r.end(); ++i) {
+            if (!mark[i]) continue;
+            if (final) {
+              slot_of[i] = sum;
+              nodes[sum] = i;
+            }
+            ++sum;
           }
-          ++sum;
-        }
-        return sum;
-      },
-      std::plus<int>());
+          return sum;
+        },
+        std::plus<int>());
+  }();
   nodes.resize(marked);
   auto& slots = ws.slots;
   slots.resize(cps.size());

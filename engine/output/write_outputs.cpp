@@ -354,9 +354,11 @@ void OutputWriter::fill_frame(const StepView& sim, int bi, FrameData& fd) const 
   const int i0 = body.first_node, n = body.node_count;
   const auto points = static_cast<std::size_t>(n);
   // Copies only, node by node and element by element: filled in parallel
-  // (the values do not depend on the split). On the 97k block this takes
-  // the frame's share of the step's thread from about 7 ms to about 2 ms
-  // (tests/bench/bench_output.py).
+  // (the values do not depend on the split), into the last frame's buffers.
+  // On the 97k block (1 thread, 701 steps, 100 frames) the step's thread
+  // spends 2.1 ms a frame here (write_outputs 0.40 s against 0.19 s with
+  // no frames); the in-line writer's fill was about 7 ms (perf: 5% of a
+  // 13.7 s run with 100 frames).
   std::size_t np = 0;
   fd.points.resize(3 * points);
   double* const xs = fd.points.data();
@@ -482,8 +484,9 @@ void OutputWriter::frame(const StepView& sim) {
   ++frames_written_;
   // Written while the run goes on (one frame in flight; the files are
   // the same bytes as when written in line): on the 97k block with 100
-  // frames in 143 steps this takes the frames' share of the wall time from
-  // about 55% to about ... (tests/bench/bench_output.py).
+  // frames in 142 steps, 1 thread, this takes the frames' share of the wall
+  // time from 43.7% (the in-line writer) to 3.5%; with both cores stepping,
+  // 55.4% to 36.3% (tests/bench/bench_output.py, tests/bench/README.md).
   pending_frame_ = std::async(std::launch::async, [this, bodies = std::move(bodies),
                                                    t = sim.times().t, index = std::string(idx)] {
     const auto began = std::chrono::steady_clock::now();
