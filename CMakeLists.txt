@@ -33,6 +33,46 @@ add_subdirectory(broadphase)
 add_subdirectory(engine)
 add_subdirectory(demos)
 
+# One precompiled header for our libraries: Eigen and the standard library,
+# which every engine file includes and parses again otherwise (about 2 s of
+# a file's compile here). System headers only, none that reads a macro some
+# libraries define and others not (TBB reads TBB_USE_DEBUG): GCC refuses a
+# PCH built under other macros, and -Winvalid-pch (CMake adds it) makes
+# that an error under -Werror, not a silent slowdown. The tests have their
+# own, with GoogleTest (tests/CMakeLists.txt).
+option(IMPACT_PCH "Precompile the system headers our files share" ON)
+function(impact_static_libraries dir out)  # every static library under dir
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  set(found "")
+  foreach(t ${targets})
+    get_target_property(type ${t} TYPE)
+    if(type STREQUAL "STATIC_LIBRARY")
+      list(APPEND found ${t})
+    endif()
+  endforeach()
+  foreach(d ${subdirs})
+    impact_static_libraries(${d} more)
+    list(APPEND found ${more})
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+if(IMPACT_PCH)
+  file(WRITE ${CMAKE_BINARY_DIR}/impact_pch.cpp "// holds the libraries' precompiled header\n")
+  add_library(impact_pch STATIC ${CMAKE_BINARY_DIR}/impact_pch.cpp)
+  target_link_libraries(impact_pch PRIVATE Eigen3::Eigen impact_warnings)
+  target_precompile_headers(impact_pch PRIVATE
+    <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <algorithm> <array> <cmath> <cstdint> <cstring>
+    <filesystem> <fstream> <functional> <limits> <map> <memory> <optional> <span> <sstream>
+    <stdexcept> <string> <string_view> <variant> <vector>)
+  foreach(dir materials broadphase engine)
+    impact_static_libraries(${CMAKE_CURRENT_SOURCE_DIR}/${dir} libraries)
+    foreach(lib ${libraries})
+      target_precompile_headers(${lib} REUSE_FROM impact_pch)
+    endforeach()
+  endforeach()
+endif()
+
 if(IMPACT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

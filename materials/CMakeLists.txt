@@ -14,6 +14,8 @@ target_include_directories(impact_materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impact_materials PUBLIC Eigen3::Eigen PRIVATE impact_warnings)
 # The eigen-solver's square roots as vector instructions (sym_eigen.cpp):
 # errno is never read; the roots are the same IEEE ones. -Wno-psabi: the
-# 32-byte vectors pass between inline functions of that file only.
-set_source_files_properties(sym_eigen.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
+# 32-byte vectors pass between inline functions of that file only. No
+# precompiled header: GCC refuses one built with errno maths.
+set_source_files_properties(sym_eigen.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi"
+  SKIP_PRECOMPILE_HEADERS ON)
 set_source_files_properties(plasticity.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

@@ -16,12 +16,31 @@ function(impact_register_gtest name executable filter)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
+# One precompiled header for every test executable (IMPACT_PCH, the top
+# CMakeLists.txt says the rules): GoogleTest, Eigen and the standard
+# library, about 2 s of test_cli.cpp's 18 s at -O3, and each test is one
+# file. Through a PCH, GCC 12 reports a false -Warray-bounds inside a
+# std::string moved into a vector, which it hides in the system header
+# otherwise: push a string literal onto a vector<string> with emplace_back.
+if(IMPACT_PCH)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp "// holds the tests' precompiled header\n")
+  add_library(impact_test_pch STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+  target_link_libraries(impact_test_pch PRIVATE GTest::gtest Eigen3::Eigen impact_warnings)
+  target_precompile_headers(impact_test_pch PRIVATE
+    <gtest/gtest.h> <Eigen/Dense> <algorithm> <array> <chrono> <cmath> <cstdio> <cstdlib>
+    <cstring> <filesystem> <fstream> <functional> <limits> <map> <memory> <numbers> <optional>
+    <random> <regex> <set> <sstream> <stdexcept> <string> <tuple> <utility> <variant> <vector>)
+endif()
+
 function(impact_add_test name source)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "FILTER" "")
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main
                         impact_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(IMPACT_PCH)
+    target_precompile_headers(${name} REUSE_FROM impact_test_pch)
+  endif()
   impact_register_gtest(${name} ${name} "${arg_FILTER}")
 endfunction()
 

@@ -153,7 +153,7 @@ const char* name(Kind k) {
 Measured run(Kind kind, const char* method, std::vector<std::string> sets, double spring_compliance) {
   Measured out;
   double t = 0, energy_error = 0;
-  if (kind == Kind::axisymmetric) sets.push_back("dimension=axisymmetric");
+  if (kind == Kind::axisymmetric) sets.emplace_back("dimension=axisymmetric");
   const bool solid = kind == Kind::solid;
   const RunResult r = test::run_scene("contact_patch", solid ? kPatch : kPatch2d, sets, [&](const Simulation& s) {
     energy_error = s.energies().max_abs_error;

@@ -341,7 +341,7 @@ TEST(Hertz, FiniteBallReference) {
 // measurably here (e = 0.9997, check_common's e > 0.99), energy error 3e-7.
 TEST(Hertz, AxisymmetricPeakForce) {
   std::vector<std::string> sets = radial(120);
-  sets.push_back("materials.glass.model=linear_elastic");
+  sets.emplace_back("materials.glass.model=linear_elastic");
   const HertzResult r = run_hertz(kAxisymmetric, 1, sets);
   check_common(r, 0.99);
   EXPECT_NEAR(r.peak_window, r.peak, 0.005 * r.peak);  // as the Hencky test
