@@ -107,6 +107,16 @@ void save_model_state(const Model& m, ByteSink& out) {
   for (const RigidBody& r : m.rigid)
     out.put(RigidState{r.centre, r.rotation, r.velocity, r.momentum, r.omega, r.velocity_old,
                        r.omega_old, r.contact_torque, r.contact_torque_old});
+  // The rod nodes' rotational state (model.hpp RodNodes); the elements'
+  // resultants are recomputed by the next step's force evaluation from x
+  // and q, as the solids' internal forces are.
+  out.tag("RODS    ");
+  const RodNodes& rn = m.rod_nodes;
+  out.put_vector(rn.q);
+  for (const auto* v : {&rn.L, &rn.omega, &rn.omega_old, &rn.m_int, &rn.m_ext, &rn.m_int_old,
+                        &rn.m_ext_old, &rn.prescribed})
+    out.put_vector(*v);
+  out.put_vector(rn.constraint);
   out.tag("CONTACT ");
   out.put_vector(m.contact_memory);
   out.put(m.last_contact_dt);
@@ -146,6 +156,14 @@ void load_model_state(Model& m, ByteSource& in) {
     r.contact_torque = s.contact_torque;
     r.contact_torque_old = s.contact_torque_old;
   }
+  in.expect("RODS    ");
+  RodNodes& rn = m.rod_nodes;
+  const std::size_t rods = rn.node.size();
+  in.get_vector(rn.q, rods, "rod orientations");
+  for (auto* v : {&rn.L, &rn.omega, &rn.omega_old, &rn.m_int, &rn.m_ext, &rn.m_int_old,
+                  &rn.m_ext_old, &rn.prescribed})
+    in.get_vector(*v, rods, "rod spins and moments");
+  in.get_vector(rn.constraint, rods, "rod constraints");
   in.expect("CONTACT ");
   in.get_vector(m.contact_memory);
   m.last_contact_dt = in.get<double>();
@@ -168,6 +186,10 @@ std::uint64_t model_fingerprint(const Model& m) {
   for (const ElementBatch& b : m.batches) {
     h.add_vector(b.conn);
     h.add_vector(b.volume0);
+  }
+  for (const RodBatch& r : m.rods) {
+    h.add_vector(r.conn);
+    h.add_vector(r.L0);
   }
   return h.value();
 }

@@ -35,6 +35,9 @@ struct Bitwise<Eigen::Matrix<S, R, C, O, MR, MC>>
     : std::bool_constant<(R > 0 && C > 0 && std::is_trivially_copyable_v<S>)> {};
 template <class T, std::size_t N>
 struct Bitwise<std::array<T, N>> : Bitwise<T> {};
+// A quaternion's storage is its four coefficients (x, y, z, w).
+template <class S, int O>
+struct Bitwise<Eigen::Quaternion<S, O>> : std::is_trivially_copyable<S> {};
 
 // A checkpoint that cannot be used with this model and this build (its
 // message says why); the CLI reports it as bad input (exit status 2).

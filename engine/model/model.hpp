@@ -307,11 +307,15 @@ struct Probe {
     energy,
     normal_force,
     tangential_force,
-    eroded  // BODY.eroded, BODY.eroded_energy (README "Failure and erosion")
+    eroded,   // BODY.eroded, BODY.eroded_energy (README "Failure and erosion")
+    reaction  // BODY.GROUP.fx .. mz (README "Reaction probes")
   };
   Quantity quantity = Quantity::bbox;
-  int body = -1;  // body probes
+  int body = -1;  // body probes; a reaction probe's body
   int pair = -1;  // pair probes (index in Model::contacts)
+  // A reaction probe: its group's nodes (global ids, increasing)
+  // and those of them that are rod nodes (indices in RodNodes).
+  std::vector<int> nodes, rod_nodes;
   bool on_pair() const {
     return quantity == Quantity::normal_force || quantity == Quantity::tangential_force;
   }

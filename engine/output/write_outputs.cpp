@@ -99,6 +99,10 @@ std::vector<std::string> history_columns(const Model& m) {
       case Q::eroded:
         for (const char* s : {"eroded", "eroded_energy"}) cols.push_back(b + "." + s);
         break;
+      case Q::reaction:
+        for (const char* s : {"fx", "fy", "fz", "mx", "my", "mz"})
+          cols.push_back(b + "." + d.nodes.group + "." + s);
+        break;
     }
   }
   return cols;
@@ -278,6 +282,23 @@ void OutputWriter::history_row(const StepView& sim) {
     if (p.on_pair()) {
       const ContactPair& c = m.contacts[p.pair];
       put(p.quantity == Q::normal_force ? c.normal_force : c.tangential_force.norm());
+      continue;
+    }
+    if (p.quantity == Q::reaction) {
+      // The force the boundary conditions apply: on a held component,
+      // f_ext less gravity (the reaction predict_velocities and the contact
+      // solve put there; account_energy has swapped this step's f_ext into
+      // f_ext_old); a rod node's moment likewise from m_ext. Free
+      // components carry none.
+      Vec3 f = Vec3::Zero(), mom = Vec3::Zero();
+      for (int i : p.nodes) {
+        const auto& c = m.info.constraint[i];
+        for (int k = 0; k < 3; ++k)
+          if (c[k]) f[k] += m.state.f_ext_old[i][k] - m.state.mass[i] * m.gravity[k];
+      }
+      for (int r : p.rod_nodes) mom += m.rod_nodes.m_ext_old[r];
+      for (int k = 0; k < 3; ++k) put(f[k]);
+      for (int k = 0; k < 3; ++k) put(mom[k]);
       continue;
     }
     const int b = p.body;

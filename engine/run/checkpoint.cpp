@@ -29,7 +29,8 @@ namespace {
 constexpr char kMagic[9] = "IMPACTCK";
 // Raised when the layout of a checkpoint changes (the build id changes with
 // every commit anyway; this guards uncommitted builds).
-constexpr std::uint32_t kFormat = 2;  // 2: erosion (live elements, damage, the eroded sink)
+// 2: erosion (live elements, damage, the eroded sink); 3: rod nodes' rotations.
+constexpr std::uint32_t kFormat = 3;
 
 // The run's scalars that carry from one step to the next.
 struct RunState {

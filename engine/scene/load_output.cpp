@@ -15,6 +15,8 @@ const Names kFieldsLater{"acceleration"};
 const Names kBodyQuantities{"bbox",   "velocity",         "position",
                             "energy", "angular_velocity", "eroded"};
 const Names kPairQuantities{"normal_force", "tangential_force"};
+// reaction: an addition (issue 15; README "Reaction probes").
+const Names kNodeQuantities{"reaction"};
 // The most history rows a run may write (end_time / history_interval).
 constexpr double kMaxHistoryRows = 1e8;
 // The most checkpoints a run may write (end_time / checkpoint_interval).
@@ -71,7 +73,7 @@ void SceneReader::read_output(const Map& root) {
       const ProbeDef p = read_probe(item);
       for (std::size_t i = 0; i < out.probes.size(); ++i) {
         const ProbeDef& q = out.probes[i];
-        if (q.quantity == p.quantity && q.body == p.body &&
+        if (q.quantity == p.quantity && q.body == p.body && q.nodes.group == p.nodes.group &&
             same_pair(q.pair_a, q.pair_b, p.pair_a, p.pair_b))
           item.fail("duplicate probe (also output.probes." + std::to_string(i) + ")");
       }
@@ -81,14 +83,46 @@ void SceneReader::read_output(const Map& root) {
 }
 
 ProbeDef SceneReader::read_probe(const Value& v) {
-  const Map m(v, {"body", "pair", "quantity"});
+  const Map m(v, {"body", "pair", "nodes", "quantity"});
   ProbeDef p;
   p.where = v.where();
   const auto body = m.find("body");
   const auto pair = m.find("pair");
-  if (body && pair) pair->fail("give body or pair, not both");
-  if (!body && !pair) m.fail("give body: NAME or pair: [a, b]");
+  const auto nodes = m.find("nodes");
+  if ((body ? 1 : 0) + (pair ? 1 : 0) + (nodes ? 1 : 0) > 1)
+    (nodes ? *nodes : *pair).fail("give one of body, pair and nodes");
+  if (!body && !pair && !nodes)
+    m.fail("give body: NAME, pair: [a, b] or nodes: {body: NAME, group: GROUP}");
   const Value quantity = m.get("quantity");
+  if (nodes) {
+    // The force (and a rod's moment) that the boundary conditions apply to
+    // a node group; its columns are named after the group, so a box, which
+    // has no name, is refused.
+    const Map sel(*nodes, {"body", "group", "box"});
+    if (auto box = sel.find("box"))
+      box->fail("a reaction probe selects a node group (its columns are BODY.GROUP.fx ..): "
+                "give group: NAME");
+    const Value nb = sel.get("body");
+    const BodyDef& b = body_named(nb);
+    if (b.type != "deformable")
+      nb.fail("'" + b.name + "' is " + (b.type == "rigid" ? "rigid" : "a surface") +
+              "; reaction probes read node groups of deformable bodies");
+    p.on_nodes = true;
+    p.body = b.name;
+    p.nodes.body = b.name;
+    p.nodes.where = nodes->where();
+    const Value group = sel.get("group");
+    p.nodes.group = group.text();
+    if (p.nodes.group.empty()) group.fail("must not be empty");
+    if (!contains(kNodeQuantities, quantity.scalar()))
+      quantity.fail(quantity.scalar() + " is not a node-group quantity (nodes: takes " +
+                    yaml::join(kNodeQuantities) + "; body quantities take body: NAME)");
+    p.quantity = quantity.scalar();
+    return p;
+  }
+  if (contains(kNodeQuantities, quantity.scalar()))
+    quantity.fail(quantity.scalar() +
+                  " is a node-group quantity: give nodes: {body: NAME, group: GROUP}");
   if (body) {
     const BodyDef& b = body_named(*body);
     if (b.type == "surface")

@@ -233,11 +233,14 @@ struct BoundaryConditionDef {
 };
 
 struct ProbeDef {
-  std::string body;            // body probes
+  std::string body;            // body probes; a reaction probe's body (nodes.body)
   std::string pair_a, pair_b;  // pair probes
   std::string quantity;        // body: bbox | velocity | position | energy | angular_velocity
                                //       | eroded
                                // pair: normal_force | tangential_force
+                               // nodes: reaction (BODY.GROUP.fx .. mz)
+  bool on_nodes = false;       // {nodes: {body, group}, quantity: reaction}
+  NodeSelectDef nodes;
   SourceRef where;
 };
 

@@ -38,7 +38,8 @@ MotionLaw motion_law(const MotionDef& d, const Vec3& velocity) {
 
 // The probes of output.probes as indices and enums (the loader has checked
 // the names and quantities against the scene).
-std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& defs) {
+std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& defs,
+                                  const std::vector<std::map<std::string, std::vector<int>>>& groups) {
   using Q = Probe::Quantity;
   static const std::pair<const char*, Q> kQuantities[] = {
       {"bbox", Q::bbox},
@@ -48,7 +49,8 @@ std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& d
       {"energy", Q::energy},
       {"normal_force", Q::normal_force},
       {"tangential_force", Q::tangential_force},
-      {"eroded", Q::eroded}};
+      {"eroded", Q::eroded},
+      {"reaction", Q::reaction}};
   std::vector<Probe> out;
   for (const ProbeDef& d : defs) {
     Probe p;
@@ -56,7 +58,16 @@ std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& d
     for (const auto& [name, q] : kQuantities)
       if (d.quantity == name) p.quantity = q, known = true;
     if (!known) throw SceneError(d.where, "unknown probe quantity '" + d.quantity + "'");
-    if (p.on_pair()) {
+    if (d.on_nodes) {
+      p.body = m.body_index(d.body);
+      // Summed in increasing node order, each node once.
+      p.nodes = select_nodes(m, d.nodes, groups);
+      std::sort(p.nodes.begin(), p.nodes.end());
+      p.nodes.erase(std::unique(p.nodes.begin(), p.nodes.end()), p.nodes.end());
+      for (int r = 0; r < m.rod_nodes.size(); ++r)
+        if (std::binary_search(p.nodes.begin(), p.nodes.end(), m.rod_nodes.node[r]))
+          p.rod_nodes.push_back(r);
+    } else if (p.on_pair()) {
       for (int k = 0; k < static_cast<int>(m.contacts.size()) && p.pair < 0; ++k) {
         const std::string& a = m.bodies[m.contacts[k].a].name;
         const std::string& b = m.bodies[m.contacts[k].b].name;
@@ -510,12 +521,7 @@ Model build_model(const SceneDef& def) {
     p.name = cd.a + "~" + cd.b;
     m.contacts.push_back(p);
   }
-  // Checkpoints do not hold the rod nodes' rotations yet (issue 15): a
-  // resumed run would lose them silently, so none is written.
-  if (!m.rods.empty() && def.output.checkpoint_interval > 0)
-    throw SceneError(SourceRef{def.file, 0, "output.checkpoint_interval"},
-                     "checkpoints of a scene with rods are not implemented yet (issue 15)");
-  m.probes = resolve_probes(m, def.output.probes);
+  m.probes = resolve_probes(m, def.output.probes, groups);
   check_initial_penetration(m, def);
   return m;
 }

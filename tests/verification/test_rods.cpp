@@ -6,10 +6,14 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli/cli.hpp"
+#include "study/measures.hpp"
 #include "verification_support.hpp"
 
 namespace impact {
@@ -63,6 +67,44 @@ TEST(Rods, CantileverTipLoadMatchesEulerBernoulli) {
               P, reaction.y() / P);
   EXPECT_NEAR(reaction.y() / P, 1.0, 0.01);
   EXPECT_LT(std::abs(r.energies.error), 1e-3);
+}
+
+// The same cantilever through the CLI with reaction probes (SCENE.md
+// "Additions of the second wave"): at rest, the clamp holds the tip's load
+// and its moment, -P along y and -P L about z (the tip force P y at x = L
+// has the moment L x P y = P L z about the clamp), within the 1% of the
+// test above (the vibration left, ~1e-3, and the shear and one-point
+// terms, < 1e-3); the tip's rotations are free, so its moment is exactly 0.
+TEST(Rods, ReactionProbesHoldTheTipLoadAndItsMoment) {
+  namespace fs = std::filesystem;
+  std::string text = kCantilever;
+  const std::string output = "output: {frames: 0}";
+  text.replace(text.find(output), output.size(), R"(output:
+  frames: 0
+  probes:
+    - {nodes: {body: rod, group: start}, quantity: reaction}
+    - {nodes: {body: rod, group: end}, quantity: reaction})");
+  const std::string scene = test::write_temp_scene("rod_reactions", text);
+  const fs::path out = fs::temp_directory_path() / "impact_tests" / "rod_reactions";
+  fs::remove_all(out);
+  std::ostringstream o, e;
+  ASSERT_EQ(cli_main({"run", scene, "--out", out.string(), "--quiet"}, o, e), 0) << e.str();
+  const History h = read_history((out / "history.csv").string());
+  const std::vector<double>& last = h.rows.back();
+  auto at = [&](const char* c) {
+    const int k = h.column(c);
+    EXPECT_GE(k, 0) << c;
+    return k >= 0 ? last[k] : 0.0;
+  };
+  const double r0 = 0.02, L = 1.0;
+  const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
+  const double P = 3 * EI * (0.002 * 0.1) / (L * L * L);
+  std::printf("rod reactions: end fy %.6g, start fy %.6g, start mz %.6g; P %.6g N, P L %.6g N m\n",
+              at("rod.end.fy"), at("rod.start.fy"), at("rod.start.mz"), P, P * L);
+  EXPECT_NEAR(at("rod.end.fy") / P, 1.0, 0.01);
+  EXPECT_NEAR(at("rod.start.fy") / P, -1.0, 0.01);
+  EXPECT_NEAR(at("rod.start.mz") / (P * L), -1.0, 0.01);
+  for (const char* c : {"rod.end.mx", "rod.end.my", "rod.end.mz"}) EXPECT_EQ(at(c), 0.0) << c;
 }
 
 // A bar fixed at x = 0 and moving at V along its axis: the fixed end stops

@@ -448,5 +448,37 @@ boundary_conditions:
 )");
 }
 
+// A driven helix (issue 15): the rod nodes' orientations, spins and
+// moments carry over a checkpoint, with the reaction probes of both ends
+// (the moments of m_ext_old) and the rod frames.
+TEST(Checkpoint, DrivenRodHelix) {
+  expect_resume_bitwise("rod_helix", R"(
+end_time: 2.0e-3
+materials:
+  nylon: {model: elastic, density: 1150, young: 3.0e9, poisson: 0.4}
+bodies:
+  - name: coil
+    type: deformable
+    material: nylon
+    element: rod
+    section: {radius: 1.0e-3}
+    mesh: {generate: rod, helix: {radius: 0.01, pitch: 0.01, turns: 2, axis: z}, cells: 48}
+    initial_angular_velocity: [0, 0, 5.0]
+boundary_conditions:
+  - nodes: {body: coil, group: start}
+    fix: [x, y, z, rx, ry, rz]
+  - nodes: {body: coil, group: end}
+    angular_velocity: [0, 0, 30.0]
+output:
+  frames: 7
+  history_interval: 1.0e-4
+  checkpoint_interval: 6.6667e-4
+  probes:
+    - {nodes: {body: coil, group: start}, quantity: reaction}
+    - {nodes: {body: coil, group: end}, quantity: reaction}
+    - {body: coil, quantity: energy}
+)");
+}
+
 }  // namespace
 }  // namespace impact

@@ -1,5 +1,6 @@
 // Whole runs through the command line: bitwise determinism across thread
-// counts, and an unstable run (cfl 1.2) stopped with a diagnostic.
+// counts, an unstable run (cfl 1.2) stopped with a diagnostic, the initial
+// overlap of two bodies, the reaction probes of a pulled bar.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "cli/cli.hpp"
+#include "study/measures.hpp"
 
 namespace impact {
 namespace {
@@ -252,6 +254,67 @@ output:
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run({"run", scene("-5.0e-5", true), "--out", out.string(), "--quiet"}, &err), 0) << err;
   EXPECT_EQ(run({"run", scene("1.0e-6", false), "--out", out.string(), "--quiet"}, &err), 0) << err;
+}
+
+}  // namespace
+}  // namespace impact
+
+namespace impact {
+namespace {
+
+// A steel bar (poisson 0: uniaxial, no lateral strain at the held ends)
+// fixed at x = 0 and pulled at x = L by a velocity table, up and back to 0
+// over 2T (T = 20 wave transits L / c, so the vibration left is ~1e-3 of
+// the static state), then held: at rest the groups' reactions are -+ E A
+// delta / L along x, within 1% (that vibration, and the hex8's exactness
+// for a uniform strain leaves nothing else). No load across: fy, fz are
+// round-off of the force (1e-9 of it); a solid has no moments, exactly 0.
+TEST(Run, ReactionProbesOfAPulledBarBalanceItsTension) {
+  const fs::path dir = fs::temp_directory_path() / "impact_run_tests";
+  fs::create_directories(dir);
+  const double E = 2.1e11, A = 1e-4, L = 0.1, v = 0.05, T = 4e-4;
+  const fs::path p = dir / "pulled_bar.yaml";
+  std::ofstream(p) << R"(
+end_time: 1.0e-3
+materials:
+  steel: {model: elastic, density: 7800, young: 2.1e11, poisson: 0.0}
+bodies:
+  - name: bar
+    type: deformable
+    material: steel
+    mesh: {generate: box, size: [0.1, 0.01, 0.01], cells: [10, 1, 1]}
+    element: hex8
+boundary_conditions:
+  - {nodes: {body: bar, group: xmin}, fix: [x, y, z]}
+  - nodes: {body: bar, group: xmax}
+    motion: {table: [[0, 0, 0, 0], [4.0e-4, 0.05, 0, 0], [8.0e-4, 0, 0, 0]]}
+output:
+  frames: 0
+  probes:
+    - {nodes: {body: bar, group: xmin}, quantity: reaction}
+    - {nodes: {body: bar, group: xmax}, quantity: reaction}
+)";
+  const fs::path out = dir / "pulled_bar";
+  fs::remove_all(out);
+  std::ostringstream o, e;
+  ASSERT_EQ(cli_main({"run", p.string(), "--out", out.string(), "--quiet"}, o, e), 0) << e.str();
+  const History h = read_history((out / "history.csv").string());
+  const std::vector<double>& last = h.rows.back();
+  auto at = [&](const std::string& c) {
+    const int k = h.column(c);
+    EXPECT_GE(k, 0) << c;
+    return k >= 0 ? last[k] : 0.0;
+  };
+  const double F = E * A * (v * T) / L;  // delta = the table's area, v T
+  std::printf("pulled bar: xmax fx %.6g N, xmin fx %.6g N; E A delta / L %.6g N\n",
+              at("bar.xmax.fx"), at("bar.xmin.fx"), F);
+  EXPECT_NEAR(at("bar.xmax.fx") / F, 1.0, 0.01);
+  EXPECT_NEAR(at("bar.xmin.fx") / F, -1.0, 0.01);
+  for (const char* g : {"xmin", "xmax"}) {
+    for (const char* c : {"fy", "fz"})
+      EXPECT_LT(std::abs(at(std::string("bar.") + g + "." + c)), 1e-9 * F) << g << c;
+    for (const char* c : {"mx", "my", "mz"}) EXPECT_EQ(at(std::string("bar.") + g + "." + c), 0.0);
+  }
 }
 
 }  // namespace
