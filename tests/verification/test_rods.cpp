@@ -199,6 +199,72 @@ TEST(Rods, FreeSpinningRodConservesEnergyAndMomentum) {
   EXPECT_GT(max_strain, 0);  // it does vibrate
 }
 
+// Roll-up (Simo & Vu-Quoc 1986, the end-moment example): a straight rod
+// clamped at x = 0 whose end turns about z at a steady rate. A pure end
+// moment bends it uniformly, M = EI theta / L at end rotation theta, into
+// an arc of radius L / theta, with no shear or axial force, so a stubby rod
+// (L / r = 20) is as exact as a slender one, and so is the discrete rod
+// (equal chords turning by equal angles). The turn starts at once
+// (angular_velocity has no ramp): the rod rings at its lowest frequency,
+// omega_1 = 3.516 sqrt(EI / rho A) / L^2 = 456 rad/s, 2.8% of Omega. The
+// slope of M against theta over the run (least squares through 0)
+// averages that out, within 1%; the tip against the arc's end within 1% of
+// L (the ringing's deflection). The run stops at theta = 7 pi / 4: turned
+// by the end's rotation alone, the rod near 2 pi can also sit straight (its
+// end frame is then the reference one, the tip free), and the loop snaps
+// out of plane, as a loop of wire does; measured here at 0.98 x 2 pi,
+// energy still balanced (error below 4e-6).
+const char* kRollUp = R"(
+end_time: 0.4375
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.05}
+    mesh: {generate: rod, length: 1.0, cells: 20, axis: x}
+boundary_conditions:
+  - nodes: {body: rod, group: start}
+    fix: [x, y, z, rx, ry, rz]
+  - nodes: {body: rod, group: end}
+    angular_velocity: [0, 0, 12.566370614359172]
+output: {frames: 0}
+)";
+
+TEST(Rods, EndMomentRollsTheRodIntoAnArc) {
+  const double Omega = 4 * std::numbers::pi, L = 1.0, r0 = 0.05;
+  const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
+  // Least squares of M (the drive's moment about z) and of -M at the clamp
+  // against theta = Omega t, through the origin.
+  double tt = 0, tm_end = 0, tm_start = 0, theta = 0;
+  Vec3 tip = Vec3::Zero();
+  const RunResult r = test::run_scene("rod_roll_up", kRollUp, {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    const RodNodes& rn = m.rod_nodes;
+    const int last = rn.size() - 1;
+    theta = Omega * s.times().t;
+    tt += theta * theta;
+    tm_end += theta * rn.m_ext_old[last].z();  // swapped in by account_energy: this step's
+    tm_start += theta * rn.m_ext_old[0].z();
+    tip = m.state.x[rn.node[last]];
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  const double slope_end = tm_end / tt, slope_start = tm_start / tt;
+  const double R = L / theta;
+  const Vec3 arc_end(R * std::sin(theta), R * (1 - std::cos(theta)), 0);
+  std::printf("roll-up to %.4g pi: dM/dtheta %.6g (end), %.6g (clamp), EI / L %.6g; tip %.3g L "
+              "from the arc's end; energy error %.2g\n",
+              theta / std::numbers::pi, slope_end, slope_start, EI / L, (tip - arc_end).norm() / L,
+              r.energies.error);
+  EXPECT_NEAR(theta, 1.75 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(slope_end / (EI / L), 1.0, 0.01);
+  EXPECT_NEAR(slope_start / (EI / L), -1.0, 0.01);
+  EXPECT_LT((tip - arc_end).norm() / L, 0.01);
+  EXPECT_LT(std::abs(r.energies.error), 1e-3);
+}
+
 // The same tumbling rod, held at one end's rotations and positions and
 // driven at the other (a helix this time, for the curved reference): 1 and
 // 2 threads give the same bits.
