@@ -149,7 +149,9 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
     }
     if (pair.kind != ContactPair::Kind::surface) continue;
     const Body& surf = m.bodies[pair.b];
-    const double radius = slave.ball_radius;
+    // A ball's centre, or a rod's centreline node, meets the surface at its
+    // radius (the rod frictionless: its point is the node's, no turn).
+    const double radius = slave.ball_radius > 0 ? slave.ball_radius : pair.rod_radius;
     // The candidates in parallel (each writes its own slot), then the
     // active ones in candidate order: the same contacts, in the same order,
     // for any thread count.

@@ -270,6 +270,10 @@ struct ContactPair {
   std::vector<int> candidates;
   int a = 0;
   int b = 0;
+  // Kind::surface with a rod body a: its section's radius (a circle's r, a
+  // rectangle's half diagonal); the centreline meets the surface that far
+  // from it (detect_contacts.cpp). 0 otherwise.
+  double rod_radius = 0;
   double mu = 0;  // Coulomb coefficient (mu1 when orthotropic)
   bool orthotropic = false;
   double mu2 = 0;

@@ -21,10 +21,14 @@ ContactDef SceneReader::read_contact(const Value& v) {
   for (std::size_t i = 0; i < s_.contacts.size(); ++i)
     if (same_pair(a.name, b.name, s_.contacts[i].a, s_.contacts[i].b))
       pair.fail("duplicate contact pair (also contacts." + std::to_string(i) + ")");
-  for (const BodyDef* r : {&a, &b})
-    if (r->element == "rod")
-      pair.fail("contact with the rod '" + r->name +
-                "' is not implemented yet (rod contact is the next piece of issue 15)");
+  // A rod meets analytic surfaces (frictionless, below); rod-rod, rod-solid,
+  // rod-ball and rod self-contact are the next piece of issue 15.
+  const BodyDef* rod = a.element == "rod" ? &a : b.element == "rod" ? &b : nullptr;
+  if (rod && (&a == &b || (rod == &a ? b : a).type != "surface"))
+    pair.fail("contact of the rod '" + rod->name + "' with " +
+              (&a == &b ? std::string("itself") : "'" + (rod == &a ? b : a).name + "'") +
+              " is not implemented yet (a rod meets analytic surfaces only; rod-rod, "
+              "rod-solid and self-contact are the next piece of issue 15)");
   c.a = a.name;
   c.b = b.name;
 
@@ -47,6 +51,13 @@ ContactDef SceneReader::read_contact(const Value& v) {
   if (auto x = m.find("allow_initial_penetration")) c.allow_initial_penetration = x->boolean();
   if (auto x = m.find("penalty"))
     c.penalty_scale = Map(*x, {"scale"}).get("scale").in(ranges::kPenaltyScale);
+  if (rod && c.method == "penalty")
+    m.find("method")->fail("penalty contact with the rod '" + rod->name +
+                           "' is not implemented (bipotential only)");
+  if (rod && (c.mu1 > 0 || c.mu2 > 0))
+    m.find("friction")->fail("friction on the rod '" + rod->name +
+                             "' is not implemented yet: its tangential impulse would turn the "
+                             "section through its radius (issue 15); give friction: 0");
   return c;
 }
 

@@ -494,6 +494,8 @@ Model build_model(const SceneDef& def) {
       p.a = a_def ? a : b;
       p.b = a_def ? b : a;
       p.candidates = surface_candidates(m, m.bodies[p.a]);
+      for (const RodBatch& r : m.rods)
+        if (r.body == p.a) p.rod_radius = r.radius;
     } else {
       throw SceneError(cd.where, "contact between '" + cd.a + "' and '" + cd.b +
                                      "': two analytic surfaces cannot touch anything");

@@ -37,7 +37,7 @@ void check_initial_penetration(const Model& m, const SceneDef& def) {
       const Vec3& x = m.info.X[i];
       if (p.kind == ContactPair::Kind::ball)
         return (x - m.info.X[other.first_node]).norm() - other.ball_radius;
-      return other.surface.gap(x);
+      return other.surface.gap(x) - p.rod_radius;  // a rod: its section's surface
     };
     int count = 0, deepest = -1;
     double depth = 0;

@@ -1,7 +1,7 @@
-# bad input: rod contact (issue 15, rods)
+# bad input: rod self-contact (issue 15: a rod meets analytic surfaces only, yet)
 # line: 24
 # key: contacts.0.pair
-# message: contact with the rod 'wire' is not implemented yet (rod cont
+# message: contact of the rod 'wire' with itself is not implemented yet
 end_time: 1.0e-3
 materials:
   steel:
@@ -21,5 +21,5 @@ bodies:
     shape:
       plane: {point: [0, 0, -0.01], normal: [0, 0, 1]}
 contacts:
-  - pair: [wire, floor]
+  - pair: [wire, wire]
 output: {frames: 0}

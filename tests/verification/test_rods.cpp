@@ -265,6 +265,73 @@ TEST(Rods, EndMomentRollsTheRodIntoAnArc) {
   EXPECT_LT(std::abs(r.energies.error), 1e-3);
 }
 
+// A rod against an analytic surface (issue 15, frictionless): dropped at
+// 1 m/s under gravity, tilted by 2 mm over its 0.5 m, its low end 1 mm
+// above a plane. The centreline meets the plane at the section's radius:
+// the first contact comes when the low end has fallen 1 mm, t* = (sqrt(1 +
+// 2 g h) - 1) / g = 0.995 ms (within a step; without the radius it would
+// be 6 mm), and the centreline never comes nearer than r (the
+// velocity-level solve keeps g^{n+1} >= 0 exactly on a plane: 1e-12 of r
+// is rounding). The rod lands node after node and flexes off again. Each
+// node's landing is plastic (a line has no compliance across: Moreau's
+// law, e = 0) and, in the step it stops, the kinetic energy at t^n (of the
+// mean velocity v / 2) and the trapezoidal contact work (m v^2 / 2 already)
+// disagree by a quarter of that node's energy, settled the next step: with
+// about one node landing per step, the balance stays within 2% (measured:
+// 1.4% at the worst step). A flat drop lands every node in one step: that
+// quarter of the whole energy trips the 10% stop (exit 3, a false alarm:
+// issue 14's note).
+std::string drop_scene() {
+  std::string points;
+  for (int k = 0; k <= 25; ++k)
+    points += (k ? ", [" : "[") + std::to_string(0.5 * k / 25) + ", 0, " +
+              std::to_string(0.006 + 0.002 * k / 25) + "]";
+  return R"(
+end_time: 4.0e-3
+gravity: [0, 0, -9.81]
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.005}
+    mesh: {generate: rod, points: [)" + points + R"(]}
+    initial_velocity: [0, 0, -1.0]
+  - name: floor
+    type: surface
+    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
+contacts:
+  - {pair: [rod, floor]}
+output: {frames: 0}
+)";
+}
+
+TEST(Rods, DroppedOnAPlaneItsCentrelineStaysARadiusAway) {
+  const double r0 = 0.005, g = 9.81, h = 0.001;
+  double lowest = 1e9, first_contact = -1, worst_error = 0, dt = 0;
+  const RunResult r = test::run_scene("rod_drop", drop_scene(), {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    const Body& b = m.bodies[0];
+    for (int i = b.first_node; i < b.first_node + b.node_count; ++i)
+      lowest = std::min(lowest, m.state.x[i].z());
+    if (first_contact < 0 && m.contacts[0].active > 0) first_contact = s.times().t;
+    worst_error = std::max(worst_error, std::abs(s.energies().error));
+    dt = std::max(dt, s.times().dt_next);
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  const double t_star = (std::sqrt(1 + 2 * g * h) - 1) / g;
+  std::printf("rod drop: first contact %.6g ms (ballistic %.6g ms, step %.3g us), lowest "
+              "centreline %.12g m (radius %g), contact work %.4g J, worst energy error %.2g\n",
+              first_contact * 1e3, t_star * 1e3, dt * 1e6, lowest, r0, r.energies.contact_work,
+              worst_error);
+  EXPECT_NEAR(first_contact, t_star, 2 * dt);
+  EXPECT_GT(lowest, r0 * (1 - 1e-12));
+  EXPECT_GT(r.energies.contact_work, 0.0);
+  EXPECT_LT(worst_error, 0.02);
+}
+
 // The same tumbling rod, held at one end's rotations and positions and
 // driven at the other (a helix this time, for the curved reference): 1 and
 // 2 threads give the same bits.
