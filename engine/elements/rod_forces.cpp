@@ -61,8 +61,8 @@ void rod_internal_forces(Model& m, ElementCheck& out) {
     for (int e = 0; e < ne; ++e)
       if (b.dt_element[e] < out.dt_min) {
         out.dt_min = b.dt_element[e];
-        out.dt_batch = -1;
-        out.dt_element = -1;
+        out.dt_batch = -2 - static_cast<int>(&b - m.rods.data());  // rod batch (ElementCheck)
+        out.dt_element = e;
       }
     const int nn = b.node_count;
     const int first = m.bodies[b.body].first_node;

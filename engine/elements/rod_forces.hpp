@@ -12,7 +12,7 @@ namespace impact {
 
 // Adds the rods' internal forces to f_int (which the solid gather has just
 // written) and writes m_int of every rod node; lowers out.dt_min to the
-// rods' smallest element step (out.dt_batch = -1 then: no solid batch).
+// rods' smallest element step (out.dt_batch = -2 - the rod batch then).
 void rod_internal_forces(Model& m, ElementCheck& out);
 
 // The kernel's section and stiffness of a batch (model.hpp keeps plain numbers).

@@ -28,6 +28,8 @@ struct StepTimes {
 // and the first inverted element, if any.
 struct ElementCheck {
   double dt_min = 0;
+  // Where dt_min is: a solid batch (>= 0) and its element; a rod batch r
+  // as -2 - r and its element; -1: none.
   int dt_batch = -1, dt_element = -1;
   int inverted_batch = -1, inverted_element = -1;
   double inverted_volume = 0;

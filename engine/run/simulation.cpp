@@ -16,6 +16,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::string where_element(const Model& m, int batch, int element) {
+  if (batch <= -2)  // rod batch -2 - batch (ElementCheck::dt_batch)
+    return "rod element " + std::to_string(element) + " of body '" +
+           m.bodies[m.rods[-2 - batch].body].name + "'";
   if (batch < 0) return "no element";
   return "element " + std::to_string(element) + " of body '" +
          m.bodies[m.batches[batch].body].name + "'";
@@ -103,6 +106,8 @@ Simulation::Simulation(Model model, RunOptions options)
     throw SceneError(
         check_.dt_batch >= 0
             ? model_.def.bodies[model_.bodies[model_.batches[check_.dt_batch].body].def_index].where
+        : check_.dt_batch <= -2
+            ? model_.def.bodies[model_.bodies[model_.rods[-2 - check_.dt_batch].body].def_index].where
             : SourceRef{model_.def.file, 0, "bodies"},
         where_element(model_, check_.dt_batch, check_.dt_element) + " gives a stable step of " +
             fmt(check_.dt_min) + " s: its size or its material's constants are out of range");

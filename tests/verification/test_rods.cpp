@@ -69,6 +69,17 @@ TEST(Rods, CantileverTipLoadMatchesEulerBernoulli) {
   EXPECT_LT(std::abs(r.energies.error), 1e-3);
 }
 
+// `impact check` names the rod element that sets the step (the rods'
+// step used to be reported as "no element limits it").
+TEST(Rods, CheckNamesTheRodElementThatSetsTheStep) {
+  const std::string scene = test::write_temp_scene("rod_check", kCantilever);
+  std::ostringstream o, e;
+  ASSERT_EQ(cli_main({"check", scene}, o, e), 0) << e.str();
+  EXPECT_NE(o.str().find("s (rod element "), std::string::npos) << o.str();
+  EXPECT_NE(o.str().find(" of body 'rod'"), std::string::npos) << o.str();
+  EXPECT_EQ(o.str().find("no element limits it"), std::string::npos) << o.str();
+}
+
 // The same cantilever through the CLI with reaction probes (SCENE.md
 // "Additions of the second wave"): at rest, the clamp holds the tip's load
 // and its moment, -P along y and -P L about z (the tip force P y at x = L
