@@ -8,9 +8,9 @@
 # (tests/fuzz/run_fuzzers.sh). IMPACT_TSAN=1 adds the threaded cases under
 # ThreadSanitizer (the tsan preset; libtbb's and VTK's uninstrumented
 # synchronisation suppressed by tests/tsan.supp): about 6 more minutes
-# beside the 21 that the rest took on a clean clone here (builds with Ninja
-# and precompiled headers: release 7.0 min, ASan 9.2; ctest 2.0 and 1.7;
-# the fuzzers 3), too close to the CI's 30-minute budget.
+# beside the 21-25 that the rest took on a clean clone here (builds with
+# Ninja and precompiled headers: release 7.0 min, ASan 9.2; ctest 2.0 and
+# 1.7; the fuzzers 3), too close to the CI's 30-minute budget.
 # IMPACT_SKIP_ASAN=1, IMPACT_SKIP_FUZZ=1 skip those passes (a quicker local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
