@@ -344,12 +344,9 @@ void describe(Simulation& sim, std::ostream& out) {
   const ElementCheck& c = sim.element_check();
   const double stable = sim.stable_step();
   const double dt = d.time_step.fixed ? *d.time_step.fixed : d.time_step.cfl * stable;
-  if (c.dt_batch >= 0)
-    out << "stable step " << fmt(stable) << " s (element " << c.dt_element << " of body '"
-        << m.bodies[m.batches[c.dt_batch].body].name << "'";
-  else if (c.dt_batch <= -2)  // a rod batch (ElementCheck::dt_batch)
-    out << "stable step " << fmt(stable) << " s (rod element " << c.dt_element << " of body '"
-        << m.bodies[m.rods[-2 - c.dt_batch].body].name << "'";
+  if (const int body = m.body_of_batch(c.dt_batch); body >= 0)
+    out << "stable step " << fmt(stable) << " s (" << (c.dt_batch <= -2 ? "rod element " : "element ")
+        << c.dt_element << " of body '" << m.bodies[body].name << "'";
   else
     out << "stable step " << fmt(stable) << " s (no element limits it";
   if (stable < c.dt_min) out << "; the elements alone allow " << fmt(c.dt_min) << " s, penalty springs cut it";

@@ -369,6 +369,11 @@ struct Model {
 
   int element_count() const;
   int body_index(const std::string& name) const;  // -1 if absent
+  // The body of an element batch as ElementCheck::dt_batch numbers them: a
+  // solid batch (>= 0), a rod batch r as -2 - r; -1 for none.
+  int body_of_batch(int batch) const {
+    return batch >= 0 ? batches[batch].body : batch <= -2 ? rods[-2 - batch].body : -1;
+  }
 };
 
 }  // namespace impact

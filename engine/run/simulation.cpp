@@ -16,12 +16,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::string where_element(const Model& m, int batch, int element) {
-  if (batch <= -2)  // rod batch -2 - batch (ElementCheck::dt_batch)
-    return "rod element " + std::to_string(element) + " of body '" +
-           m.bodies[m.rods[-2 - batch].body].name + "'";
-  if (batch < 0) return "no element";
-  return "element " + std::to_string(element) + " of body '" +
-         m.bodies[m.batches[batch].body].name + "'";
+  const int body = m.body_of_batch(batch);
+  if (body < 0) return "no element";
+  return std::string(batch <= -2 ? "rod element " : "element ") + std::to_string(element) +
+         " of body '" + m.bodies[body].name + "'";
 }
 
 std::string fmt(double v) {
@@ -104,10 +102,8 @@ Simulation::Simulation(Model model, RunOptions options)
   // named at the element's body all the same.
   if (!(check_.dt_min > 0))
     throw SceneError(
-        check_.dt_batch >= 0
-            ? model_.def.bodies[model_.bodies[model_.batches[check_.dt_batch].body].def_index].where
-        : check_.dt_batch <= -2
-            ? model_.def.bodies[model_.bodies[model_.rods[-2 - check_.dt_batch].body].def_index].where
+        model_.body_of_batch(check_.dt_batch) >= 0
+            ? model_.def.bodies[model_.bodies[model_.body_of_batch(check_.dt_batch)].def_index].where
             : SourceRef{model_.def.file, 0, "bodies"},
         where_element(model_, check_.dt_batch, check_.dt_element) + " gives a stable step of " +
             fmt(check_.dt_min) + " s: its size or its material's constants are out of range");

@@ -24,9 +24,10 @@ ContactDef SceneReader::read_contact(const Value& v) {
   // A rod meets analytic surfaces (frictionless, below); rod-rod, rod-solid,
   // rod-ball and rod self-contact are the next piece of issue 15.
   const BodyDef* rod = a.element == "rod" ? &a : b.element == "rod" ? &b : nullptr;
-  if (rod && (&a == &b || (rod == &a ? b : a).type != "surface"))
+  const BodyDef& other = rod == &a ? b : a;
+  if (rod && (&a == &b || other.type != "surface"))
     pair.fail("contact of the rod '" + rod->name + "' with " +
-              (&a == &b ? std::string("itself") : "'" + (rod == &a ? b : a).name + "'") +
+              (&a == &b ? std::string("itself") : "'" + other.name + "'") +
               " is not implemented yet (a rod meets analytic surfaces only; rod-rod, "
               "rod-solid and self-contact are the next piece of issue 15)");
   c.a = a.name;
