@@ -73,6 +73,23 @@ if(IMPACT_PCH)
   endforeach()
 endif()
 
+# A unity build of the libraries (CMake's UNITY_BUILD: batches of a
+# library's sources compiled as one file), for a build from scratch as CI's:
+# the template code of Eigen and the standard library is compiled once per
+# batch instead of once per file. Off by default, where one edited file
+# should recompile alone. Same code, same results: IEEE arithmetic without
+# contraction (impact_warnings' -ffp-contract=off) does not depend on which
+# functions the compiler inlines. Files with options of their own (the lane
+# kernels, sym_eigen.cpp, vtk_child.cpp) stay single, as CMake does for any
+# file with its own COMPILE_OPTIONS.
+option(IMPACT_UNITY "Unity build of the libraries (quicker from scratch)" OFF)
+if(IMPACT_UNITY)
+  foreach(dir materials broadphase engine)
+    impact_static_libraries(${CMAKE_CURRENT_SOURCE_DIR}/${dir} libraries)
+    set_target_properties(${libraries} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endforeach()
+endif()
+
 if(IMPACT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -1,10 +1,9 @@
 #include "candidate_search.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +15,10 @@
 #include "self_contact_filter.hpp"
 
 namespace impact::broadphase {
-namespace {
 
-struct Body {
+// One surface in the search. Outside the anonymous namespace because
+// CandidateSearch::Impl, which has external linkage, holds them.
+struct SearchedBody {
   int id = 0;
   Surface surface;
   std::vector<int> nodes;               // slave nodes, sorted
@@ -27,6 +27,8 @@ struct Body {
   SelfContactFilter filter;
   std::unique_ptr<FacetTree> tree;  // null until the first update (or no facets)
 };
+
+namespace {
 
 // Collects the bodies a query box overlaps in the manager.
 bool collect_body(fcl::CollisionObjectd* registered, fcl::CollisionObjectd* /*query*/, void* data) {
@@ -39,7 +41,7 @@ bool collect_body(fcl::CollisionObjectd* registered, fcl::CollisionObjectd* /*qu
 
 struct CandidateSearch::Impl {
   SearchOptions options;
-  std::vector<Body> bodies;  // in set_surfaces order
+  std::vector<SearchedBody> bodies;  // in set_surfaces order
   fcl::DynamicAABBTreeCollisionManagerd manager;
 
   int slot(int body) const {
@@ -53,9 +55,10 @@ struct CandidateSearch::Impl {
 
   // Appends the candidates of slave nodes [first, last) (indices into
   // slave.nodes) against master's facets.
-  static void query_nodes(const Body& slave, const Body& master, bool self, double margin,
-                          std::size_t first, std::size_t last, std::vector<int>& stack,
-                          std::vector<int>& hits, std::vector<Candidate>& out) {
+  static void query_nodes(const SearchedBody& slave, const SearchedBody& master, bool self,
+                          double margin, std::size_t first, std::size_t last,
+                          std::vector<int>& stack, std::vector<int>& hits,
+                          std::vector<Candidate>& out) {
     for (std::size_t i = first; i < last; ++i) {
       hits.clear();
       master.tree->query(point_box(slave.node_x[i], margin), stack, hits);
@@ -73,7 +76,7 @@ struct CandidateSearch::Impl {
 // test is made later on the facet boxes, so this costs nothing in accuracy.
 std::vector<int> CandidateSearch::Impl::bodies_near(int s, double margin) const {
   double scale = 0;
-  for (const Body& b : bodies)
+  for (const SearchedBody& b : bodies)
     if (b.tree)
       scale = std::max({scale, b.tree->bounds().lo.cwiseAbs().maxCoeff(),
                         b.tree->bounds().hi.cwiseAbs().maxCoeff()});
@@ -113,7 +116,7 @@ void CandidateSearch::set_surfaces(std::vector<BodySurface> surfaces) {
   impl_->bodies.clear();
   impl_->bodies.resize(surfaces.size());
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
-    Body& b = impl_->bodies[i];
+    SearchedBody& b = impl_->bodies[i];
     b.id = surfaces[i].body;
     b.surface = std::move(surfaces[i].surface);
     b.nodes = surface_nodes(b.surface);
@@ -124,7 +127,7 @@ void CandidateSearch::set_surfaces(std::vector<BodySurface> surfaces) {
 
 void CandidateSearch::replace_surface(BodySurface surface) {
   validate(surface.surface);
-  Body& b = impl_->bodies[impl_->slot(surface.body)];
+  SearchedBody& b = impl_->bodies[impl_->slot(surface.body)];
   if (b.tree) {
     impl_->manager.unregisterObject(b.tree->object());
     b.tree.reset();
@@ -138,7 +141,7 @@ void CandidateSearch::replace_surface(BodySurface surface) {
 
 void CandidateSearch::update(int body, std::span<const Eigen::Vector3d> x) {
   const int s = impl_->slot(body);
-  Body& b = impl_->bodies[s];
+  SearchedBody& b = impl_->bodies[s];
   if (static_cast<int>(x.size()) < b.node_count)
     throw std::invalid_argument("CandidateSearch: body " + std::to_string(body) + " has " +
                                 std::to_string(x.size()) + " positions, its surface needs " +
@@ -178,9 +181,9 @@ std::vector<Candidate> CandidateSearch::find(std::span<const BodyPair> pairs_in,
   std::vector<int> stack, hits;
   for (const BodyPair& pair : pairs) {
     const int s = impl_->slot(pair.slave_body), m = impl_->slot(pair.master_body);
-    const Body& slave = impl_->bodies[s];
-    const Body& master = impl_->bodies[m];
-    for (const Body* b : {&slave, &master})
+    const SearchedBody& slave = impl_->bodies[s];
+    const SearchedBody& master = impl_->bodies[m];
+    for (const SearchedBody* b : {&slave, &master})
       if (!b->surface.facets.empty() && !b->tree)
         throw std::logic_error("CandidateSearch: body " + std::to_string(b->id) +
                                " was never updated");
@@ -210,9 +213,9 @@ void CandidateSearch::find_slice(const BodyPair& pair, double margin, std::size_
   if (!(margin >= 0) || !std::isfinite(margin))
     throw std::invalid_argument("CandidateSearch: margin must be finite and >= 0");
   const int s = impl_->slot(pair.slave_body), m = impl_->slot(pair.master_body);
-  const Body& slave = impl_->bodies[s];
-  const Body& master = impl_->bodies[m];
-  for (const Body* b : {&slave, &master})
+  const SearchedBody& slave = impl_->bodies[s];
+  const SearchedBody& master = impl_->bodies[m];
+  for (const SearchedBody* b : {&slave, &master})
     if (!b->surface.facets.empty() && !b->tree)
       throw std::logic_error("CandidateSearch: body " + std::to_string(b->id) +
                              " was never updated");
@@ -243,7 +246,7 @@ std::span<const int> CandidateSearch::slave_nodes(int body) const {
 }
 
 TreeStats CandidateSearch::stats(int body) const {
-  const Body& b = impl_->bodies[impl_->slot(body)];
+  const SearchedBody& b = impl_->bodies[impl_->slot(body)];
   TreeStats t;
   t.facets = b.surface.facet_count();
   if (b.tree) {

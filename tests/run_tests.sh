@@ -4,14 +4,14 @@
 # -O1 and without -Wmaybe-uninitialized and -Wmismatched-new-delete, which
 # GCC 12 raises falsely there (through std::variant, and on a test's counting
 # operator new/delete); the release build keeps both, as errors.
-# Then the fuzz targets of our own parsers, a fixed set of inputs each
-# (tests/fuzz/run_fuzzers.sh). IMPACT_TSAN=1 adds the threaded cases under
-# ThreadSanitizer (the tsan preset; libtbb's and VTK's uninstrumented
-# synchronisation suppressed by tests/tsan.supp): about 6 more minutes
-# beside the 21-25 that the rest took on a clean clone here (builds with
-# Ninja and precompiled headers: release 7.0 min, ASan 9.2; ctest 2.0 and
-# 1.7; the fuzzers 3), too close to the CI's 30-minute budget.
-# IMPACT_SKIP_ASAN=1, IMPACT_SKIP_FUZZ=1 skip those passes (a quicker local run).
+# Then the threaded cases under ThreadSanitizer (the tsan preset; libtbb's
+# and VTK's uninstrumented synchronisation suppressed by tests/tsan.supp),
+# and the fuzz targets of our own parsers and the VTK readers, a fixed set
+# of inputs each (tests/fuzz/run_fuzzers.sh). The CI-like presets (ci,
+# asan, tsan, fuzz) build the libraries as unity builds (IMPACT_UNITY,
+# CMakeLists.txt), which a build from scratch needs less time for.
+# IMPACT_SKIP_ASAN=1, IMPACT_SKIP_TSAN=1, IMPACT_SKIP_FUZZ=1 skip those
+# passes (a quicker local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./.ci/setup
@@ -31,7 +31,7 @@ fi
 tsan_cases=("test_run:Run.HistoryIsBitwiseIdenticalForOneAndTwoThreads"
             "test_checkpoint:Checkpoint.TwoBodiesMortarAndPlasticity"
             "test_internal_forces:*" "test_surface_candidates:*")
-if [ "${IMPACT_TSAN:-0}" = "1" ]; then
+if [ "${IMPACT_SKIP_TSAN:-0}" != "1" ]; then
   cmake --preset tsan -DIMPACT_WERROR=ON >/dev/null
   cmake --build --preset tsan -j "$jobs" --target test_run test_checkpoint test_internal_forces \
     test_surface_candidates

@@ -1,10 +1,10 @@
 #include "contact/mortar.hpp"
 
-#include "contact/contact_geometry.hpp"
-
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
+
+#include "contact/contact_geometry.hpp"
 
 namespace impact {
 namespace {
@@ -13,7 +13,7 @@ using P2 = Eigen::Vector2d;
 
 // Master facets whose outward normal is within 60 degrees of the slave's
 // (cos > -0.5) do not face it: a side of the other body, not its contact face.
-constexpr double kFacing = -0.5;
+constexpr double kMortarFacing = -0.5;
 
 double cross2(const P2& a, const P2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -82,17 +82,20 @@ int clip_polygon(const P2* clip, int nc, P2* poly, int np) {
 // Dunavant's 7-point rule, exact to degree 5 on a triangle (area
 // coordinates and weights summing to 1): psi_i N_j is of degree 4 where the
 // facets are parallelograms.
-constexpr double kTriA[7][3] = {
-    {1.0 / 3, 1.0 / 3, 1.0 / 3},
-    {0.059715871789770, 0.470142064105115, 0.470142064105115},
-    {0.470142064105115, 0.059715871789770, 0.470142064105115},
-    {0.470142064105115, 0.470142064105115, 0.059715871789770},
-    {0.797426985353087, 0.101286507323456, 0.101286507323456},
-    {0.101286507323456, 0.797426985353087, 0.101286507323456},
-    {0.101286507323456, 0.101286507323456, 0.797426985353087}};
+constexpr double kTriA[7][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3},
+                                {0.059715871789770, 0.470142064105115, 0.470142064105115},
+                                {0.470142064105115, 0.059715871789770, 0.470142064105115},
+                                {0.470142064105115, 0.470142064105115, 0.059715871789770},
+                                {0.797426985353087, 0.101286507323456, 0.101286507323456},
+                                {0.101286507323456, 0.797426985353087, 0.101286507323456},
+                                {0.101286507323456, 0.101286507323456, 0.797426985353087}};
 constexpr double kTriW[7] = {0.225,
-                             0.132394152788506, 0.132394152788506, 0.132394152788506,
-                             0.125939180544827, 0.125939180544827, 0.125939180544827};
+                             0.132394152788506,
+                             0.132394152788506,
+                             0.132394152788506,
+                             0.125939180544827,
+                             0.125939180544827,
+                             0.125939180544827};
 // Gauss-Legendre, 3 points on [-1, 1] (exact to degree 5).
 constexpr double kGaussX[3] = {-0.774596669241483, 0.0, 0.774596669241483};
 constexpr double kGaussW[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
@@ -118,8 +121,8 @@ Eigen::Matrix<double, K, K> dual_coefficients(const Eigen::Matrix<double, K, K>&
 }
 
 // 2D: a slave segment against master segments, on the segment's line.
-void integrate_segment(std::span<const Vec3> slave, std::span<const MortarMaster> masters, bool radial,
-                       MortarFacet& out) {
+void integrate_segment(std::span<const Vec3> slave, std::span<const MortarMaster> masters,
+                       bool radial, MortarFacet& out) {
   const Vec3 a = slave[0], b = slave[1];
   const double L = (b - a).norm();
   if (!(L > 0)) return;
@@ -140,7 +143,7 @@ void integrate_segment(std::span<const Vec3> slave, std::span<const MortarMaster
   for (const MortarMaster& mf : masters) {
     const Vec3 am = facet_area_vector(mf.x.data(), 2);
     const double lm = am.norm();
-    if (!(lm > 0) || am.dot(n) > kFacing * lm) continue;
+    if (!(lm > 0) || am.dot(n) > kMortarFacing * lm) continue;
     const double s0 = (mf.x[0] - a).dot(e), s1 = (mf.x[1] - a).dot(e);
     const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(L, std::max(s0, s1));
     if (!(hi > lo)) continue;
@@ -206,7 +209,7 @@ void integrate_polygon(std::span<const Vec3> slave, std::span<const MortarMaster
     P2 q[4], poly[16];
     for (int j = 0; j < nm; ++j) q[j] = plane(mf.x[j]);
     const Vec3 am = facet_area_vector(mf.x.data(), nm);
-    if (!(am.norm() > 0) || am.dot(n) > kFacing * am.norm()) continue;
+    if (!(am.norm() > 0) || am.dot(n) > kMortarFacing * am.norm()) continue;
     // Facing, the master's loop runs clockwise on the slave's plane.
     for (int j = 0; j < nm; ++j) poly[j] = q[nm - 1 - j];
     const int np = clip_polygon(p, K, poly, nm);

@@ -13,9 +13,7 @@
 #include "model/model.hpp"
 
 // lane_math.hpp's functions for one lane, in impact::kernel::scalar.
-#define LANE_MATH_NS scalar
-#include "elements/lane_math.hpp"
-#undef LANE_MATH_NS
+#include "elements/lane_math_scalar.hpp"
 
 namespace impact::kernel {
 

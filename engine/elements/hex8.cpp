@@ -1,12 +1,9 @@
 #include "elements/hex8.hpp"
 
-// lane_math.hpp's volume gradient for one lane (this file does not include
-// element_kernel.hpp, which brings the same functions in the same namespace).
-#define LANE_MATH_NS scalar
-#include "elements/lane_math.hpp"
-#undef LANE_MATH_NS
-
+// lane_math.hpp's volume gradient for one lane.
 #include <cmath>
+
+#include "elements/lane_math_scalar.hpp"
 
 namespace impact::hex8 {
 namespace {

@@ -4,13 +4,21 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
+// Built with AddressSanitizer or ThreadSanitizer (GCC's macros; clang's
+// __has_feature)?
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define IMPACT_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define IMPACT_SANITIZED 1
+#endif
+#endif
+#ifdef IMPACT_SANITIZED
+#include <sanitizer/common_interface_defs.h>
+#else
+#define IMPACT_SANITIZED 0
+#endif
+
 #include <vtkCellData.h>
 #include <vtkCellTypes.h>
 #include <vtkCommand.h>
@@ -25,6 +33,16 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
 
 #include "mesh/reader_support.hpp"
 
@@ -156,13 +174,13 @@ void check_legacy_sections(const std::string& path, const Fail& fail) {
 // What VTK read, as plain arrays: VTK reads in a child process (below) and
 // sends this back through a pipe.
 struct VtkGrid {
-  std::string error;            // not empty: why VTK could not read the file
-  std::vector<double> points;   // x, y, z per point
-  std::vector<std::int32_t> types, dims;  // per cell: VTK type, dimension (-1: empty)
-  std::vector<std::int64_t> offsets{0}, conn;  // the cells' points, CSR
-  std::string id_array;         // the block-id array used, if any
-  std::vector<double> ids;      // its value per cell
-  std::vector<std::string> names;            // field-data block names ...
+  std::string error;                            // not empty: why VTK could not read the file
+  std::vector<double> points;                   // x, y, z per point
+  std::vector<std::int32_t> types, dims;        // per cell: VTK type, dimension (-1: empty)
+  std::vector<std::int64_t> offsets{0}, conn;   // the cells' points, CSR
+  std::string id_array;                         // the block-id array used, if any
+  std::vector<double> ids;                      // its value per cell
+  std::vector<std::string> names;               // field-data block names ...
   std::vector<std::int32_t> name_id, name_dim;  // ... with their [id, dim]
 };
 
@@ -264,8 +282,9 @@ VtkGrid read_with_vtk(const std::string& path, bool legacy) {
         a->GetNumberOfTuples() * a->GetNumberOfComponents() == 2) {
       g.names.emplace_back(a->GetName());
       g.name_id.push_back(static_cast<int>(a->GetComponent(0, 0)));
-      g.name_dim.push_back(a->GetNumberOfComponents() == 2 ? static_cast<int>(a->GetComponent(0, 1))
-                                                           : static_cast<int>(a->GetComponent(1, 0)));
+      g.name_dim.push_back(a->GetNumberOfComponents() == 2
+                               ? static_cast<int>(a->GetComponent(0, 1))
+                               : static_cast<int>(a->GetComponent(1, 0)));
     }
   }
   return g;
@@ -278,7 +297,9 @@ void put(std::string& out, const std::vector<T>& v) {
   out.append(reinterpret_cast<const char*>(&n), sizeof n);
   out.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
 }
-void put(std::string& out, const std::string& s) { put(out, std::vector<char>(s.begin(), s.end())); }
+void put(std::string& out, const std::string& s) {
+  put(out, std::vector<char>(s.begin(), s.end()));
+}
 
 class Unpacker {
  public:
@@ -339,28 +360,51 @@ bool unpack(const std::string& bytes, VtkGrid& g) {
          g.name_id.size() == g.names.size() && g.name_dim.size() == g.names.size();
 }
 
-// The child's address space: 256 times the file (a mesh's arrays compress
-// a few times; a claim beyond that is a damaged header, as VTK's compressed
-// block table of 13 GB in a 2 kB file that fuzz_vtu found), at least 2 GiB,
-// at most the machine's memory. Not under a sanitizer, whose shadow memory
-// reserves terabytes of address space.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-constexpr bool kSanitized = __has_feature(address_sanitizer) || __has_feature(thread_sanitizer);
-#else
-constexpr bool kSanitized = false;
-#endif
+// The child's memory: 256 times the file (a mesh's arrays compress a few
+// times; a claim beyond that is a damaged header, as VTK's compressed block
+// table of 13 GB in a 2 kB file that fuzz_vtu found), at least 2 GiB, at
+// most the machine's memory. As address space (RLIMIT_AS), except under a
+// sanitizer, whose shadow memory reserves terabytes of it: there as new
+// private writable mappings (RLIMIT_DATA, Linux 4.7 on, counted from what
+// the child holds already, the shadow included), which is where the
+// sanitizer's allocator takes its memory from.
+constexpr bool kSanitized = IMPACT_SANITIZED;
+
+double data_bytes_held() {  // VmData of /proc/self/status, in bytes (0 if unknown)
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmData:") {
+      double kib = 0;
+      status >> kib;
+      return kib * 1024;
+    }
+    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0;
+}
 
 void limit_child_memory(const std::string& path) {
-  if (kSanitized) return;
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   const double ram = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGESIZE);
   const double want = std::max(2.0 * (1 << 30), 256.0 * static_cast<double>(ec ? 0 : size));
   const double cap = ram > 0 ? std::min(want, ram) : want;
-  const rlimit r{static_cast<rlim_t>(cap), static_cast<rlim_t>(cap)};
-  ::setrlimit(RLIMIT_AS, &r);
+  const double limit = kSanitized ? data_bytes_held() + cap : cap;
+  const rlimit r{static_cast<rlim_t>(limit), static_cast<rlim_t>(limit)};
+  ::setrlimit(kSanitized ? RLIMIT_DATA : RLIMIT_AS, &r);
+}
+
+// The parent's crash handlers are not the child's: a crash inside VTK ends
+// the child by its signal, which the parent reports. Under libFuzzer and the
+// sanitizers the inherited handlers and the death callback would otherwise
+// report the child's end as a crash of the fuzzer and keep the input as a
+// finding (a file VTK cannot read is a bad input, exit 2, by design).
+void drop_inherited_crash_handlers() {
+  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
+#if IMPACT_SANITIZED
+  __sanitizer_set_death_callback(nullptr);
+#endif
 }
 
 // VTK 9.1's readers crash (null writes) or allocate without bound on some
@@ -384,6 +428,7 @@ VtkGrid read_isolated(const std::string& path, bool legacy, std::string& why) {
   }
   if (pid == 0) {
     ::close(fds[0]);
+    drop_inherited_crash_handlers();
     limit_child_memory(path);
     int code = 0;
     try {
@@ -421,8 +466,9 @@ VtkGrid read_isolated(const std::string& path, bool legacy, std::string& why) {
     why = "VTK crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
           "): a truncated or corrupt file";
   else if (!WIFEXITED(status) || WEXITSTATUS(status) == 4)
-    why = "not enough memory to read it (VTK ran out of memory: it declares more than this "
-          "machine can hold, or is corrupt)";
+    why =
+        "not enough memory to read it (VTK ran out of memory: it declares more than this "
+        "machine can hold, or is corrupt)";
   else if (WEXITSTATUS(status) != 0 || !unpack(bytes, g))
     why = "VTK's reader stopped before it was done: a truncated or corrupt file";
   return g;
@@ -452,7 +498,8 @@ MeshFile read_vtk(const std::string& path, bool legacy, const SourceRef& where) 
   }
   const bool ids = !g.id_array.empty();
   std::map<std::pair<int, int>, std::string> names;
-  for (std::size_t k = 0; k < g.names.size(); ++k) names[{g.name_dim[k], g.name_id[k]}] = g.names[k];
+  for (std::size_t k = 0; k < g.names.size(); ++k)
+    names[{g.name_dim[k], g.name_id[k]}] = g.names[k];
   const auto block_name = [&](int d, int id) {
     const auto it = names.find({d, id});
     return it != names.end() ? it->second : std::to_string(id);

@@ -1,7 +1,5 @@
 #include "study/run_study.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -25,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 std::optional<std::string> slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -82,7 +81,7 @@ std::string log_text(const fs::path& log) {
 
 double number_or_nan(const nlohmann::json& j, const char* key) {
   const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
+  return it != j.end() && it->is_number() ? it->get<double>() : kNoValue;
 }
 
 // Fills `row` from runs/NNN/summary.json; false when there is none (or it
@@ -107,7 +106,7 @@ bool read_summary(const fs::path& folder, RunRow& row) {
 
 // The metrics of a run from its own history.csv (NaN when it has none).
 void read_metrics(const StudyDef& s, const fs::path& folder, RunRow& row) {
-  row.metrics.assign(s.metrics.size(), kNaN);
+  row.metrics.assign(s.metrics.size(), kNoValue);
   if (s.metrics.empty() || !fs::exists(folder / "history.csv")) return;
   try {
     const History h = read_history((folder / "history.csv").string());
@@ -181,7 +180,8 @@ StudyResult run_study(const StudyDef& s, const StudyOptions& options, std::ostre
   fs::create_directories(out / "runs", ec);
   if (ec) {
     progress << "impact: study: cannot create the folder " << (out / "runs").string() << ": "
-             << ec.message() << " (output folder " << s.out << ", given by --out or the study's out:)\n";
+             << ec.message() << " (output folder " << s.out
+             << ", given by --out or the study's out:)\n";
     result.exit_code = 4;
     return result;
   }
@@ -233,7 +233,8 @@ StudyResult run_study(const StudyDef& s, const StudyOptions& options, std::ostre
     const std::size_t left = n - done;
     progress << "run " << r.k + 1 << " of " << n << " (runs/" << run_folder_name(r.k) << ", "
              << varied_text(s, r.k) << "): " << row.status << " in " << seconds(wall);
-    if (!row.diagnostic.empty() && row.status != "completed") progress << " (" << row.diagnostic << ")";
+    if (!row.diagnostic.empty() && row.status != "completed")
+      progress << " (" << row.diagnostic << ")";
     if (left > 0 && signal == 0)
       progress << "; ETA " << seconds(busy_seconds / finished_here * left / at_once);
     progress << "\n";
@@ -257,9 +258,9 @@ StudyResult run_study(const StudyDef& s, const StudyOptions& options, std::ostre
       // writes none (a scene it refuses writes nothing).
       fs::remove(folder / "summary.json", ec);
       fs::remove(folder / "study_run.txt", ec);
-      std::vector<std::string> args{options.impact_binary, "run",       s.scene,
-                                    "--out",               folder.string(), "--threads",
-                                    std::to_string(threads), "--quiet"};
+      std::vector<std::string> args{
+          options.impact_binary,   "run",    s.scene, "--out", folder.string(), "--threads",
+          std::to_string(threads), "--quiet"};
       for (const std::string& o : s.overrides(k)) {
         args.push_back("--set");
         args.push_back(o);

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the fuzz preset: clang, ASan + UBSan) and
 # runs each on a fresh copy of its seeds. By default (CI) a fixed number of
-# inputs, FUZZ_RUNS (6000, about a minute per target here), from a fixed
-# random seed, so that a commit passes or fails the same way on every run;
-# FUZZ_SECONDS=N instead runs each for N seconds from a random seed (a
-# search for new findings, by hand). The seeds: the
+# inputs from a fixed random seed, so that a commit passes or fails the same
+# way on every run, about a minute per target here: FUZZ_RUNS (6000) for
+# the scene loader and the Gmsh reader, FUZZ_VTK_RUNS (1500) for the VTK
+# readers, which fork a child per input (about 30 inputs a second under
+# ASan). FUZZ_SECONDS=N instead runs each for N seconds from a random seed
+# (a search for new findings, by hand). The seeds: the
 # demos' scenes and tests/bad_inputs' scenes for fuzz_scene, the mesh test
 # data and tests/fuzz/seeds for the mesh readers, and every earlier finding
 # in tests/fuzz/regressions/TARGET. Two targets run at a time (one per
@@ -13,16 +15,17 @@
 # TARGET (README: add it to tests/fuzz/regressions/ with its fix).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-if [ -n "${FUZZ_SECONDS:-}" ]; then
-  budget=(-max_total_time="$FUZZ_SECONDS"); what="$FUZZ_SECONDS s"
-else
-  budget=(-runs="${FUZZ_RUNS:-6000}" -seed=1); what="${FUZZ_RUNS:-6000} inputs, seed 1"
-fi
-# FUZZ_TARGETS: which to run. By default our own parsers, the scene loader
-# and the Gmsh reader; fuzz_vtk and fuzz_vtu reach VTK's readers only
-# through the child process read_vtk forks (tests/fuzz/README.md "Open"),
-# slowly, and are run by hand.
-read -r -a targets <<<"${FUZZ_TARGETS:-scene msh}"
+budget() {  # budget TARGET: libFuzzer's flags for how long it runs
+  if [ -n "${FUZZ_SECONDS:-}" ]; then
+    echo "-max_total_time=$FUZZ_SECONDS"
+  elif [ "$1" = vtk ] || [ "$1" = vtu ]; then
+    echo "-runs=${FUZZ_VTK_RUNS:-1500} -seed=1"
+  else
+    echo "-runs=${FUZZ_RUNS:-6000} -seed=1"
+  fi
+}
+# FUZZ_TARGETS: which to run (all four by default).
+read -r -a targets <<<"${FUZZ_TARGETS:-scene msh vtk vtu}"
 cmake --preset fuzz >/dev/null
 cmake --build build/fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null
 root=build/fuzz
@@ -44,14 +47,16 @@ seed vtu tests/fuzz/seeds/*.vtu tests/bad_inputs/*.vtu tests/bad_inputs/*/*.vtu 
   tests/fuzz/regressions/vtu/*
 run() {
   local t=$1
-  local rc=0
+  local rc=0 flags
+  read -r -a flags <<<"$(budget "$t")"
   LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp" \
-    "$root/tests/fuzz/fuzz_$t" "${budget[@]}" -timeout=10 -rss_limit_mb=4096 \
+    "$root/tests/fuzz/fuzz_$t" "${flags[@]}" -timeout=10 -rss_limit_mb=4096 \
     -malloc_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$root/findings/$t/" \
     "$root/corpus/$t" >"$root/fuzz_$t.log" 2>&1 || rc=$?
   local runs
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$root/fuzz_$t.log" | grep -o '[0-9]*$' || echo 0)
-  echo "fuzz_$t: $what: $runs inputs run, exit $rc"
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$root/fuzz_$t.log" | tail -n 1 |
+    grep -o '[0-9]*$' || echo 0)
+  echo "fuzz_$t: ${flags[*]}: $runs inputs run, exit $rc"
   if [ $rc -ne 0 ]; then
     grep -m1 -E "ERROR|SUMMARY" "$root/fuzz_$t.log" || true
     ls "$root/findings/$t"
