@@ -51,6 +51,13 @@ struct ContactWorkspace {
   std::vector<int> slot_of_node;
   // Per contact: its warm-start impulse was found.
   std::vector<char> warm;
+  // Frictional rod contacts (solve_contacts.cpp, "Rod sections"): per model
+  // node its rod node (-1: none; built once), per rod node the inverse
+  // spatial inertia of its section and whether it may turn (no rotation of
+  // it held).
+  std::vector<int> rod_of_node;
+  std::vector<Mat3> section_inv_inertia;
+  std::vector<char> section_free;
   RigidView rigid;
   ContactColouring colouring;
 };

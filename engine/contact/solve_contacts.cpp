@@ -54,6 +54,14 @@ constexpr double kVelocityTolerance = 1e-6;
 // the parallel_for costs more than it saves).
 constexpr int kParallelColour = 256;
 
+// A frictional contact of rods (with rods, or a rod against an analytic
+// surface): its tangential impulses turn the sections (solve_coupled_contacts,
+// "Rod sections"), so it is solved with the coupled contacts.
+bool turns_sections(const ContactPair& p) {
+  return p.mu > 0 && (p.kind == ContactPair::Kind::rods ||
+                      (p.kind == ContactPair::Kind::surface && p.rod_radius > 0));
+}
+
 // A slave node and its masters: the most nodes one contact touches.
 constexpr std::size_t kNodesPerContact = 1 + kMaxMasters;
 
@@ -191,6 +199,64 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
       W_rigid[k] = Wk;
     }
   });
+  // Rod sections. A rod contact's point is on the sections' surfaces, the
+  // radius from the centreline along -n (the slave's side) or +n: with
+  // friction the section's spin moves it (v + omega x rho) and a tangential
+  // impulse dp turns the section (L += rho x dp, omega += I^-1 (rho x dp),
+  // I = R J R^T, as RigidView does for a body). Without friction neither
+  // matters (rho is along n: rho x n = 0, n . (omega x rho) = 0), so only
+  // frictional rod pairs take this path. A section with a held rotation
+  // takes no moment: its contact point moves with the centreline.
+  const bool sections = std::any_of(cps.begin(), cps.end(), [&](const ContactPoint& cp) {
+    return turns_sections(m.contacts[cp.pair]);
+  });
+  RodNodes& rn = m.rod_nodes;
+  if (sections) {
+    if (ws.rod_of_node.size() != static_cast<std::size_t>(s.size())) {
+      ws.rod_of_node.assign(s.size(), -1);
+      for (int r = 0; r < rn.size(); ++r) ws.rod_of_node[rn.node[r]] = r;
+    }
+    ws.section_inv_inertia.resize(rn.size());
+    ws.section_free.resize(rn.size());
+    for (int r = 0; r < rn.size(); ++r) {
+      const auto& c = rn.constraint[r];
+      ws.section_free[r] = !(c[0] | c[1] | c[2]);
+      const Mat3 R = rn.q[r].toRotationMatrix();
+      ws.section_inv_inertia[r] = R * rn.inertia[r].cwiseInverse().asDiagonal() * R.transpose();
+    }
+  }
+  // The section of node `node` in contact k, its arm rho, when it turns.
+  auto section = [&](const ContactPoint& cp, int i, int node, Vec3& rho) {
+    const ContactPair& p = m.contacts[cp.pair];
+    if (!sections || !turns_sections(p)) return -1;
+    const int r = ws.rod_of_node[node];
+    if (r < 0 || !ws.section_free[r]) return -1;
+    // i < 0: the slave; masters before same_side are on its side.
+    const bool slave_side = i < cp.same_side;
+    rho = (slave_side ? -p.rod_radius : p.rod_radius_b) * cp.normal;
+    return r;
+  };
+  if (sections) {
+    parallel_contacts(cps.size(), [&](std::size_t k) {
+      const ContactPoint& cp = cps[k];
+      Mat3 Wk = anisotropic[k] ? W_rigid[k] : Mat3(W[k] * Mat3::Identity());
+      bool any = false;
+      for (int i = -1; i < cp.masters; ++i) {
+        Vec3 rho;
+        const int node = i < 0 ? cp.node : cp.master_node[i];
+        const int r = section(cp, i, node, rho);
+        if (r < 0) continue;
+        const double c = i < 0 ? 1.0 : -cp.N[i];
+        // No translation (C = 0: the node's mass is in W already).
+        add_rigid_body_flexibility(Wk, 0.0, c * rho, 1.0, ws.section_inv_inertia[r]);
+        any = true;
+      }
+      if (any) {
+        anisotropic[k] = 1;
+        W_rigid[k] = Wk;
+      }
+    });
+  }
   auto active = [&](std::size_t k) { return anisotropic[k] || W[k] > 0; };
   // An impulse change d at contact k: +d on the slave, -N_i d on the masters.
   // The nodes in increasing order and each contact's slots in that list.
@@ -254,25 +320,60 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
         moved[sl][d] += w * dp[d];
       }
   };
+  // A master's contact point is +n from it, or -n on the slave's side (a
+  // rod segment's other node, ContactPoint::same_side).
+  auto towards = [](const ContactPoint& cp, int i) {
+    return i < cp.same_side ? Vec3(-cp.normal) : cp.normal;
+  };
+  auto turn_section = [&](const ContactPoint& cp, int i, int node, int sl, const Vec3& dp) {
+    Vec3 rho;
+    const int r = section(cp, i, node, rho);
+    if (r < 0) return;
+    const Vec3 dL = rho.cross(dp), dw = ws.section_inv_inertia[r] * dL;
+    rn.L[r] += dL;
+    rn.omega[r] += dw;
+    moved[sl] += dw.cross(rho);
+  };
   auto apply = [&](std::size_t k, const Vec3& d) {
     const ContactPoint& cp = cps[k];
     kick_one(cp.node, slots[k][0], -cp.normal, d);
-    for (int i = 0; i < cp.masters; ++i)
-      kick_one(cp.master_node[i], slots[k][1 + i], cp.normal, -cp.N[i] * d);
+    if (sections) turn_section(cp, -1, cp.node, slots[k][0], d);
+    for (int i = 0; i < cp.masters; ++i) {
+      kick_one(cp.master_node[i], slots[k][1 + i], towards(cp, i), -cp.N[i] * d);
+      if (sections) turn_section(cp, i, cp.master_node[i], slots[k][1 + i], -cp.N[i] * d);
+    }
+  };
+  auto point_velocity = [&](const ContactPoint& cp, int i, int node, const Vec3& to) {
+    Vec3 v = rigid.velocity(node, to);
+    Vec3 rho;
+    if (sections)
+      if (const int r = section(cp, i, node, rho); r >= 0) v += rn.omega[r].cross(rho);
+    return v;
   };
   auto relative_velocity = [&](const ContactPoint& cp) {
-    Vec3 u = rigid.velocity(cp.node, -cp.normal) - cp.surface_velocity;
+    Vec3 u = point_velocity(cp, -1, cp.node, -cp.normal) - cp.surface_velocity;
     for (int i = 0; i < cp.masters; ++i)
-      u -= cp.N[i] * rigid.velocity(cp.master_node[i], cp.normal);
+      u -= cp.N[i] * point_velocity(cp, i, cp.master_node[i], towards(cp, i));
     return u;
   };
   // Warm start (DESIGN.md): each contact begins with the impulse its (pair,
   // slave node) had in the last step, scaled to this step's length, applied
   // to the velocities before the sweeps. A rigid ball's contacts against a
   // body's facets share their slave (the centre): they are told apart by
-  // their first master node.
+  // their first master node; rod contacts by their slave and B's node.
   auto key = [&](const ContactPoint& cp) {
     const std::uint64_t pair = static_cast<std::uint64_t>(cp.pair) << 40;
+    const ContactPair& p = m.contacts[cp.pair];
+    if (p.kind == ContactPair::Kind::rods && cp.same_side < cp.masters) {
+      // A rod contact: its slave and the first node of B's segment (within
+      // 2^39; beyond, the slave alone, whose contacts then share a start).
+      const Body &a = m.bodies[p.a], &b = m.bodies[p.b];
+      const std::uint64_t s = static_cast<std::uint64_t>(cp.node - a.first_node),
+                          t = static_cast<std::uint64_t>(cp.master_node[cp.same_side] -
+                                                         b.first_node);
+      const std::uint64_t both = s * static_cast<std::uint64_t>(b.node_count) + t;
+      return pair | (std::uint64_t{1} << 39) | (both < (std::uint64_t{1} << 39) ? both : s);
+    }
     if (m.contacts[cp.pair].kind == ContactPair::Kind::ball &&
         m.bodies[m.contacts[cp.pair].b].first_node == cp.node)
       return pair | (std::uint64_t{1} << 39) | static_cast<std::uint64_t>(cp.master_node[0]);
@@ -379,6 +480,20 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
     ++sweeps;
   } while (change > kVelocityTolerance * size && sweeps < kMaxCoupledSweeps);
   rigid.update_nodes();
+  if (sections) {
+    // Friction's moment on the sections at t^n (the impulse as the force
+    // P / dt_n, as below), for the energy account; in contact order.
+    const double dtn = st.dt_n > 0 ? st.dt_n : st.dt_next;
+    for (std::size_t k = 0; k < cps.size(); ++k) {
+      const ContactPoint& cp = cps[k];
+      for (int i = -1; i < cp.masters; ++i) {
+        Vec3 rho;
+        const int node = i < 0 ? cp.node : cp.master_node[i];
+        const int rr = section(cp, i, node, rho);
+        if (rr >= 0) rn.m_contact[rr] += rho.cross((i < 0 ? 1.0 : -cp.N[i]) * r[k] / dtn);
+      }
+    }
+  }
   stats.sweeps = std::max(stats.sweeps, sweeps);
   stats.residual = size > 0 ? change / size : 0;
   const bool local_converged =
@@ -409,9 +524,11 @@ ContactStats solve_contacts(Model& m, const StepTimes& st, const std::vector<Con
   std::vector<Vec3>& r = ws.impulses;
   r.reserve(cps.capacity());
   r.assign(cps.size(), Vec3::Zero());
+  std::fill(m.rod_nodes.m_contact.begin(), m.rod_nodes.m_contact.end(), Vec3::Zero());
   bool coupled = false;
   for (const ContactPoint& cp : cps)
-    coupled = coupled || cp.masters > 0 || m.rigid_of_node[cp.node] >= 0;
+    coupled = coupled || cp.masters > 0 || m.rigid_of_node[cp.node] >= 0 ||
+              turns_sections(m.contacts[cp.pair]);
   if (coupled) {
     solve_coupled_contacts(m, st, cps, ws, stats);
   } else {
@@ -450,8 +567,9 @@ ContactStats solve_contacts(Model& m, const StepTimes& st, const std::vector<Con
     const Vec3 n = cp.normal;
     const double fn = F.dot(n);
     const Vec3 ft = F - fn * n;
-    pair.normal_force += fn;
-    pair.tangential_force += ft;
+    const double w = slave_weight(cp);  // a rod contact's force (ContactPoint)
+    pair.normal_force += fn / w;
+    pair.tangential_force += ft / w;
     pair.active += 1;
     s.f_contact[cp.node] += F;
     s.fc_normal[cp.node] += fn * n;

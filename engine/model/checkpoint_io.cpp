@@ -7,6 +7,10 @@
 
 namespace impact {
 
+void ByteSource::fail_section(const char* section) const {
+  fail(std::string("damaged or of another format: expected section '") + section + "'");
+}
+
 template <>
 struct Bitwise<AnalyticSurface> : std::true_type {};  // Vec3s, doubles, an enum and a bool
 template <>
@@ -114,7 +118,7 @@ void save_model_state(const Model& m, ByteSink& out) {
   const RodNodes& rn = m.rod_nodes;
   out.put_vector(rn.q);
   for (const auto* v : {&rn.L, &rn.omega, &rn.omega_old, &rn.m_int, &rn.m_ext, &rn.m_int_old,
-                        &rn.m_ext_old, &rn.prescribed})
+                        &rn.m_ext_old, &rn.m_contact, &rn.m_contact_old, &rn.prescribed})
     out.put_vector(*v);
   out.put_vector(rn.constraint);
   out.tag("CONTACT ");
@@ -161,7 +165,7 @@ void load_model_state(Model& m, ByteSource& in) {
   const std::size_t rods = rn.node.size();
   in.get_vector(rn.q, rods, "rod orientations");
   for (auto* v : {&rn.L, &rn.omega, &rn.omega_old, &rn.m_int, &rn.m_ext, &rn.m_int_old,
-                  &rn.m_ext_old, &rn.prescribed})
+                  &rn.m_ext_old, &rn.m_contact, &rn.m_contact_old, &rn.prescribed})
     in.get_vector(*v, rods, "rod spins and moments");
   in.get_vector(rn.constraint, rods, "rod constraints");
   in.expect("CONTACT ");

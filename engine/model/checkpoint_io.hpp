@@ -9,6 +9,7 @@
 // never read into the wrong arrays.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -17,8 +18,6 @@
 #include <string>
 #include <type_traits>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace impact {
 
@@ -83,11 +82,13 @@ class ByteSource {
   [[noreturn]] void fail(const std::string& what) const {
     throw CheckpointError(name() + ": " + what);
   }
+  // Out of line (checkpoint_io.cpp): inlined into its callers, GCC 12 at
+  // -O1 sees a false -Warray-bounds in the string concatenation.
+  [[noreturn]] void fail_section(const char* section) const;
   void expect(const char (&section)[9]) {
     char got[8];
     read(got, 8);
-    if (std::memcmp(got, section, 8) != 0)
-      fail(std::string("damaged or of another format: expected section '") + section + "'");
+    if (std::memcmp(got, section, 8) != 0) fail_section(section);
   }
   template <class T>
   T get() {

@@ -160,6 +160,10 @@ struct RodNodes {
   // Internal (gradient of W) and external (constraint reactions) moments at
   // t^n and t^{n-1}, for the trapezoidal work.
   std::vector<Vec3> m_int, m_ext, m_int_old, m_ext_old;
+  // The moment of friction on the section (rod contact: the tangential
+  // force at the radius from the centreline) at t^n and t^{n-1}, for the
+  // trapezoidal work, counted as friction (account_energy.cpp).
+  std::vector<Vec3> m_contact, m_contact_old;
   // Per spatial component: 0 free, 1 fixed, 2 prescribed angular velocity.
   std::vector<std::array<std::uint8_t, 3>> constraint;
   std::vector<Vec3> prescribed;
@@ -253,8 +257,10 @@ struct RigidBody {
 struct ContactPair {
   // surface: a deformable or rigid body (a) against an analytic surface (b);
   // bodies: two deformable bodies, or one with itself (a == b);
-  // ball: a deformable body's nodes (a) against a rigid ball (b).
-  enum class Kind { surface, bodies, ball };
+  // ball: a deformable body's nodes (a) against a rigid ball (b);
+  // rods: two rod bodies, or one with itself (a == b): centreline segment
+  // against segment (contact/rod_contact.hpp).
+  enum class Kind { surface, bodies, ball, rods };
   Kind kind = Kind::surface;
   // Kind::ball: body a's boundary facets wider than the ball (body-local
   // node ids, -1 padded), which it meets between their nodes
@@ -272,8 +278,9 @@ struct ContactPair {
   int b = 0;
   // Kind::surface with a rod body a: its section's radius (a circle's r, a
   // rectangle's half diagonal); the centreline meets the surface that far
-  // from it (detect_contacts.cpp). 0 otherwise.
-  double rod_radius = 0;
+  // from it (detect_contacts.cpp). Kind::rods: a's and b's (the centrelines
+  // meet at their sum). 0 otherwise.
+  double rod_radius = 0, rod_radius_b = 0;
   double mu = 0;  // Coulomb coefficient (mu1 when orthotropic)
   bool orthotropic = false;
   double mu2 = 0;

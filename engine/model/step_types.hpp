@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,13 @@ inline constexpr int kMaxMasters = 16;
 // its closest point and their shape functions N_i there (node to surface),
 // or its mortar weights kappa_i over the master nodes its support faces
 // (mortar.hpp); the relative velocity is u = v_s - sum_i N_i v_i.
+// Two rod segments (contact/rod_contact.hpp): the point s of segment A
+// (weights 1 - s, s on its nodes) against t of segment B. The slave is A's
+// node of larger weight w; the constraint is written per unit of it (u / w,
+// g / w): A's other node is a master of weight -w_other / w on the slave's
+// side (same_side), B's nodes masters of (1 - t) / w and t / w. The impulse
+// the solve finds is w times the contact's, so the forces are those of the
+// contact exactly; slave_weight gives w back for the pair's force sums.
 struct ContactPoint {
   int pair = 0;
   int node = 0;
@@ -51,9 +59,19 @@ struct ContactPoint {
   double gap = 0;               // g^n
   Vec3 surface_velocity = Vec3::Zero();
   int masters = 0;
+  // Rod contacts: the first same_side masters (0 or 1) are on the slave's
+  // side of the contact (their section's surface point is -normal from
+  // them, as the slave's). In the padding after `masters`: no larger.
+  int same_side = 0;
   std::array<int, kMaxMasters> master_node{};
   std::array<double, kMaxMasters> N{};
 };
+
+// The slave's weight w of a rod contact (ContactPoint), from its same-side
+// master's N = -(1 - w) / w; 1 for every other contact.
+inline double slave_weight(const ContactPoint& cp) {
+  return cp.same_side > 0 ? 1.0 / (1.0 - cp.N[0]) : 1.0;
+}
 
 // What one contact solve did (solve_contacts).
 struct ContactStats {

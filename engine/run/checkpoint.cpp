@@ -30,7 +30,7 @@ constexpr char kMagic[9] = "IMPACTCK";
 // Raised when the layout of a checkpoint changes (the build id changes with
 // every commit anyway; this guards uncommitted builds).
 // 2: erosion (live elements, damage, the eroded sink); 3: rod nodes' rotations.
-constexpr std::uint32_t kFormat = 3;
+constexpr std::uint32_t kFormat = 4;
 
 // The run's scalars that carry from one step to the next.
 struct RunState {

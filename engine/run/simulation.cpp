@@ -1,6 +1,4 @@
 #include "run/simulation.hpp"
-#include "model/boundary.hpp"
-#include "model/parallel_region.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -9,6 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#include "model/boundary.hpp"
+#include "model/parallel_region.hpp"
 
 namespace impact {
 namespace {
@@ -32,7 +33,10 @@ std::string fmt(double v) {
 }  // namespace
 
 Simulation::Simulation(Model model, RunOptions options)
-    : model_(std::move(model)), options_(std::move(options)), body_search_(model_) {
+    : model_(std::move(model)),
+      options_(std::move(options)),
+      body_search_(model_),
+      rod_search_(model_) {
   check_ = compute_internal_forces(model_, 0.0, element_workspace_);
   forces_ready_ = true;
   const std::size_t nb = model_.bodies.size();
@@ -53,8 +57,8 @@ Simulation::Simulation(Model model, RunOptions options)
       if (count == 0) continue;
       const MaterialDef& md = model_.def.materials[b.material];
       throw SceneError(md.erosion_where,
-                       std::to_string(count) + " element" + (count == 1 ? "" : "s") +
-                           " of body '" + model_.bodies[b.body].name + "' (the first: element " +
+                       std::to_string(count) + " element" + (count == 1 ? "" : "s") + " of body '" +
+                           model_.bodies[b.body].name + "' (the first: element " +
                            std::to_string(first) + (count == 1 ? ") has" : ") have") +
                            " a stable step below erosion.min_time_step " +
                            fmt(b.erosion_min_time_step) +
@@ -103,7 +107,8 @@ Simulation::Simulation(Model model, RunOptions options)
   if (!(check_.dt_min > 0))
     throw SceneError(
         model_.body_of_batch(check_.dt_batch) >= 0
-            ? model_.def.bodies[model_.bodies[model_.body_of_batch(check_.dt_batch)].def_index].where
+            ? model_.def.bodies[model_.bodies[model_.body_of_batch(check_.dt_batch)].def_index]
+                  .where
             : SourceRef{model_.def.file, 0, "bodies"},
         where_element(model_, check_.dt_batch, check_.dt_element) + " gives a stable step of " +
             fmt(check_.dt_min) + " s: its size or its material's constants are out of range");
@@ -154,8 +159,10 @@ Simulation::Simulation(Model model, RunOptions options)
     if (p.kind == ContactPair::Kind::bodies)
       n += static_cast<std::size_t>(model_.bodies[p.b].node_count);
     if (p.kind == ContactPair::Kind::ball) n += p.ball_facets.size();
+    if (p.kind == ContactPair::Kind::rods) n = 0;  // rod_search_'s bound, below
     (p.penalty && p.kind == ContactPair::Kind::bodies ? most_penalty : most) += n;
   }
+  most += rod_search_.most_contacts();
   contacts_.reserve(most);
   penalty_contacts_.reserve(most_penalty);
 }
@@ -169,6 +176,28 @@ Simulation::~Simulation() = default;
 // body's surface (its depth limit): a deeper overlap shows there too unless
 // no node of either body lies in that layer.
 void Simulation::refuse_initial_overlaps() {
+  // Rods: centrelines closer than the sum of the radii, less 1e-6 of it.
+  if (!rod_search_.empty()) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const ContactPair& p : model_.contacts)
+      if (p.kind == ContactPair::Kind::rods)
+        smallest = std::min(smallest, p.rod_radius + p.rod_radius_b);
+    const double tol = 1e-6 * smallest;
+    for (const RodContactSearch::Overlap& o : rod_search_.initial_overlaps(model_, tol)) {
+      const ContactDef& cd = model_.def.contacts[o.pair];
+      if (cd.allow_initial_penetration) continue;
+      const ContactPair& p = model_.contacts[o.pair];
+      throw SceneError(cd.where,
+                       std::to_string(o.count) + " segment pair" + (o.count == 1 ? "" : "s") +
+                           " of the rods '" + model_.bodies[p.a].name + "' and '" +
+                           model_.bodies[p.b].name + "' " + (o.count == 1 ? "is" : "are") +
+                           " closer than the sum of their radii at t = 0, up to " + fmt(o.depth) +
+                           " m (element " + std::to_string(o.segment_a) + " against element " +
+                           std::to_string(o.segment_b) + "); the tolerance is " + fmt(tol) +
+                           " m: place them apart, or give the contact "
+                           "allow_initial_penetration: true to run it so");
+    }
+  }
   if (body_search_.empty()) return;
   std::vector<double> tol(model_.bodies.size(), 0.0);
   for (std::size_t b = 0; b < model_.bodies.size(); ++b)
@@ -304,6 +333,7 @@ bool Simulation::step() {
   lap(2);
   detect_contacts(model_, st, contacts_, contact_workspace_);
   body_search_.detect(model_, st, contacts_);
+  rod_search_.detect(model_, st, contacts_);
   lap(3);
   contact_stats_ = solve_contacts(model_, st, contacts_, contact_workspace_);
   if (!contact_stats_.converged) ++result_.contact_unconverged_steps;
@@ -441,8 +471,9 @@ RunResult Simulation::run() {
   };
   try {
     if (options_.write) {
-      writer_ = resume_ ? std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet, *resume_)
-                        : std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
+      writer_ = resume_
+                    ? std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet, *resume_)
+                    : std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
       writer_->open_history(model_);
     }
     while (step()) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "contact/body_contact.hpp"
+#include "contact/rod_contact.hpp"
 #include "elements/erosion.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
@@ -106,6 +107,7 @@ class Simulation {
   std::vector<ContactPoint> contacts_;
   std::vector<ContactPoint> penalty_contacts_;  // penalty body pairs, g^n < 0
   BodyContactSearch body_search_;
+  RodContactSearch rod_search_;
   ContactWorkspace contact_workspace_;  // the contact stages' buffers, kept across steps
   ContactStats contact_stats_;
   double dt_initial_ = 0;

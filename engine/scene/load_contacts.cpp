@@ -21,15 +21,14 @@ ContactDef SceneReader::read_contact(const Value& v) {
   for (std::size_t i = 0; i < s_.contacts.size(); ++i)
     if (same_pair(a.name, b.name, s_.contacts[i].a, s_.contacts[i].b))
       pair.fail("duplicate contact pair (also contacts." + std::to_string(i) + ")");
-  // A rod meets analytic surfaces (frictionless, below); rod-rod, rod-solid,
-  // rod-ball and rod self-contact are the next piece of issue 15.
+  // A rod meets analytic surfaces, other rods and itself (isotropic
+  // friction, below); rod-solid and rod-ball contact are not built yet.
   const BodyDef* rod = a.element == "rod" ? &a : b.element == "rod" ? &b : nullptr;
   const BodyDef& other = rod == &a ? b : a;
-  if (rod && (&a == &b || other.type != "surface"))
-    pair.fail("contact of the rod '" + rod->name + "' with " +
-              (&a == &b ? std::string("itself") : "'" + other.name + "'") +
-              " is not implemented yet (a rod meets analytic surfaces only; rod-rod, "
-              "rod-solid and self-contact are the next piece of issue 15)");
+  if (rod && other.type != "surface" && other.element != "rod")
+    pair.fail("contact of the rod '" + rod->name + "' with '" + other.name +
+              "' is not implemented yet (a rod meets analytic surfaces, rods and itself; "
+              "rod-solid and rod-ball contact are not built)");
   c.a = a.name;
   c.b = b.name;
 
@@ -55,10 +54,10 @@ ContactDef SceneReader::read_contact(const Value& v) {
   if (rod && c.method == "penalty")
     m.find("method")->fail("penalty contact with the rod '" + rod->name +
                            "' is not implemented (bipotential only)");
-  if (rod && (c.mu1 > 0 || c.mu2 > 0))
-    m.find("friction")->fail("friction on the rod '" + rod->name +
-                             "' is not implemented yet: its tangential impulse would turn the "
-                             "section through its radius (issue 15); give friction: 0");
+  if (rod && c.orthotropic && c.mu1 != c.mu2)
+    m.find("friction")
+        ->fail("orthotropic friction on the rod '" + rod->name +
+               "' is not implemented (give one coefficient)");
   return c;
 }
 
@@ -109,10 +108,13 @@ BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
   const auto motion = m.find("motion");
   const auto spin = m.find("angular_velocity");
   if (spin && !rod)
-    spin->fail("angular_velocity is for rods ('" + sel.body + "' has no rotations; use motion: {rotation})");
+    spin->fail("angular_velocity is for rods ('" + sel.body +
+               "' has no rotations; use motion: {rotation})");
   if (spin && motion) spin->fail("give motion or angular_velocity, not both");
   if (motion && rod && Map::any(*motion).has("rotation"))
-    motion->fail("motion: {rotation} on a rod is not implemented (its sections would have to turn: use table, velocity, angular_velocity)");
+    motion->fail(
+        "motion: {rotation} on a rod is not implemented (its sections would have to turn: use "
+        "table, velocity, angular_velocity)");
   // fix: translations and rotations; a rod may fix the one and prescribe the other.
   bool fix_translation = false, fix_rotation = false;
   if (fix && fix->is_list())
@@ -121,11 +123,13 @@ BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
       (t.size() == 2 && t[0] == 'r' ? fix_rotation : fix_translation) = true;
     }
   if (fix && velocity && fix_translation) velocity->fail("give fix or velocity, not both");
-  if (fix && spin && fix_rotation) spin->fail("give fix: [rx, ry, rz] or angular_velocity, not both");
-  if (fix && motion) motion->fail("give fix or motion, not both (a motion prescribes every component)");
+  if (fix && spin && fix_rotation)
+    spin->fail("give fix: [rx, ry, rz] or angular_velocity, not both");
+  // A motion prescribes every translation; a rod's rotations may be fixed beside it.
+  if (fix && motion && (fix_translation || !rod))
+    motion->fail("give fix or motion, not both (a motion prescribes every component)");
   if (!fix && !velocity && !motion && !spin)
-    m.fail(
-        "give fix: [x, y, z] (a subset), velocity: [vx, vy, vz] or motion: {table | rotation}");
+    m.fail("give fix: [x, y, z] (a subset), velocity: [vx, vy, vz] or motion: {table | rotation}");
   if (motion) {
     const Map forms(*motion, {"table", "rotation"}, "for a boundary condition's motion");
     if (forms.entries().empty())
@@ -141,7 +145,8 @@ BoundaryConditionDef SceneReader::read_boundary_condition(const Value& v) {
     for (const Value& c : fix->items()) {
       const std::string name = c.choice("component", {"x", "y", "z", "rx", "ry", "rz"});
       if (name[0] == 'r' && !rod)
-        c.fail(name + " is a rotation: rods only ('" + sel.body + "' is a solid, its nodes do not rotate)");
+        c.fail(name + " is a rotation: rods only ('" + sel.body +
+               "' is a solid, its nodes do not rotate)");
       const int i = name.back() - 'x';
       if (i == 2 && planar())
         c.fail("z is not a degree of freedom in a " + dimension_name() + " scene");

@@ -38,19 +38,19 @@ MotionLaw motion_law(const MotionDef& d, const Vec3& velocity) {
 
 // The probes of output.probes as indices and enums (the loader has checked
 // the names and quantities against the scene).
-std::vector<Probe> resolve_probes(const Model& m, const std::vector<ProbeDef>& defs,
-                                  const std::vector<std::map<std::string, std::vector<int>>>& groups) {
+std::vector<Probe> resolve_probes(
+    const Model& m, const std::vector<ProbeDef>& defs,
+    const std::vector<std::map<std::string, std::vector<int>>>& groups) {
   using Q = Probe::Quantity;
-  static const std::pair<const char*, Q> kQuantities[] = {
-      {"bbox", Q::bbox},
-      {"velocity", Q::velocity},
-      {"angular_velocity", Q::angular_velocity},
-      {"position", Q::position},
-      {"energy", Q::energy},
-      {"normal_force", Q::normal_force},
-      {"tangential_force", Q::tangential_force},
-      {"eroded", Q::eroded},
-      {"reaction", Q::reaction}};
+  static const std::pair<const char*, Q> kQuantities[] = {{"bbox", Q::bbox},
+                                                          {"velocity", Q::velocity},
+                                                          {"angular_velocity", Q::angular_velocity},
+                                                          {"position", Q::position},
+                                                          {"energy", Q::energy},
+                                                          {"normal_force", Q::normal_force},
+                                                          {"tangential_force", Q::tangential_force},
+                                                          {"eroded", Q::eroded},
+                                                          {"reaction", Q::reaction}};
   std::vector<Probe> out;
   for (const ProbeDef& d : defs) {
     Probe p;
@@ -219,8 +219,7 @@ Model build_model(const SceneDef& def) {
     } else if (bd.type == "surface") {
       body.surface = make_surface(bd.shape);
       if (bd.motion.kind == MotionDef::Kind::velocity) body.velocity = bd.motion.velocity;
-      if (bd.motion.kind == MotionDef::Kind::table ||
-          bd.motion.kind == MotionDef::Kind::rotation) {
+      if (bd.motion.kind == MotionDef::Kind::table || bd.motion.kind == MotionDef::Kind::rotation) {
         m.motions.push_back({motion_law(bd.motion, bd.motion.velocity), {}, static_cast<int>(bi)});
         body.velocity = m.motions.back().law.velocity_at(Vec3::Zero(), 0.0);
       }
@@ -358,12 +357,13 @@ Model build_model(const SceneDef& def) {
   std::vector<int> held_by(nodes, -1);
   for (std::size_t c = 0; c < def.boundary_conditions.size(); ++c) {
     const auto& bc = def.boundary_conditions[c];
-    const bool law = bc.motion.kind == MotionDef::Kind::table ||
-                     bc.motion.kind == MotionDef::Kind::rotation;
+    const bool law =
+        bc.motion.kind == MotionDef::Kind::table || bc.motion.kind == MotionDef::Kind::rotation;
     const std::vector<int> selected = select_nodes(m, bc.nodes, groups);
     for (int i : selected) {
       const int other = held_by[i];
-      if (other >= 0 && (law || def.boundary_conditions[other].motion.kind != MotionDef::Kind::fixed))
+      if (other >= 0 &&
+          (law || def.boundary_conditions[other].motion.kind != MotionDef::Kind::fixed))
         throw SceneError(law ? bc.motion.where : def.boundary_conditions[other].motion.where,
                          "node " + std::to_string(i - m.bodies[m.info.body[i]].first_node) +
                              " of body '" + m.bodies[m.info.body[i]].name +
@@ -372,14 +372,32 @@ Model build_model(const SceneDef& def) {
                              ": a node with a motion takes no other boundary condition");
       held_by[i] = static_cast<int>(c);
     }
+    // A rod's rotations (the loader allows these on rods only, beside a
+    // motion of its translations too).
+    auto hold_rotations = [&](int i) {
+      if (!(bc.has_angular_velocity || bc.fix_rotation[0] || bc.fix_rotation[1] ||
+            bc.fix_rotation[2]))
+        return;
+      const int r = rod_node_of(m, i);
+      for (int k = 0; k < 3; ++k) {
+        if (bc.has_angular_velocity) {
+          m.rod_nodes.constraint[r][k] = 2;
+          m.rod_nodes.prescribed[r][k] = bc.angular_velocity[k];
+        } else if (bc.fix_rotation[k]) {
+          m.rod_nodes.constraint[r][k] = 1;
+        }
+      }
+    };
     if (law) {
       m.motions.push_back({motion_law(bc.motion, bc.velocity), selected, -1});
-      for (int i : selected)
+      for (int i : selected) {
         for (int k = 0; k < 3; ++k) {
           if (def.dimension != Dimension::three_d && k == 2) continue;
           m.info.constraint[i][k] = 2;
           m.info.prescribed[i][k] = m.motions.back().law.velocity_at(m.info.X[i], 0.0)[k];
         }
+        hold_rotations(i);
+      }
       continue;
     }
     for (int i : selected) {
@@ -392,19 +410,7 @@ Model build_model(const SceneDef& def) {
           m.info.constraint[i][k] = 1;
         }
       }
-      // A rod's rotations (the loader allows these on rods only).
-      if (bc.has_angular_velocity || bc.fix_rotation[0] || bc.fix_rotation[1] ||
-          bc.fix_rotation[2]) {
-        const int r = rod_node_of(m, i);
-        for (int k = 0; k < 3; ++k) {
-          if (bc.has_angular_velocity) {
-            m.rod_nodes.constraint[r][k] = 2;
-            m.rod_nodes.prescribed[r][k] = bc.angular_velocity[k];
-          } else if (bc.fix_rotation[k]) {
-            m.rod_nodes.constraint[r][k] = 1;
-          }
-        }
-      }
+      hold_rotations(i);
     }
   }
   // Rigid bodies: fixed or moving ones are their nodes' constraints (every
@@ -466,7 +472,22 @@ Model build_model(const SceneDef& def) {
       throw SceneError(cd.where, "orthotropic friction with a rigid body is not implemented");
     ContactPair p;
     const bool a_ball = m.bodies[a].ball_radius > 0, b_ball = m.bodies[b].ball_radius > 0;
-    if (a_def && b_def && (a_ball || b_ball)) {
+    const RodBatch* rod_a = nullptr;
+    const RodBatch* rod_b = nullptr;
+    for (const RodBatch& r : m.rods) {
+      if (r.body == a) rod_a = &r;
+      if (r.body == b) rod_b = &r;
+    }
+    if (rod_a && rod_b) {
+      // Rod against rod, or a rod with itself: centreline segments
+      // (contact/rod_contact.cpp). The loader refuses a rod against any
+      // other kind of body than an analytic surface.
+      p.kind = ContactPair::Kind::rods;
+      p.a = a;
+      p.b = b;
+      p.rod_radius = rod_a->radius;
+      p.rod_radius_b = rod_b->radius;
+    } else if (a_def && b_def && (a_ball || b_ball)) {
       // A ball meets a deformable body's nodes; rigid against rigid (a
       // mesh or another ball) has no contact search yet.
       const int ball = a_ball ? a : b, other = a_ball ? b : a;

@@ -84,7 +84,7 @@ void make_rod(Model& m, int body, const RodMesh& mesh, int material) {
   }
   const std::size_t total = rn.node.size();
   for (auto* a : {&rn.L, &rn.omega, &rn.omega_old, &rn.m_int, &rn.m_ext, &rn.m_int_old,
-                  &rn.m_ext_old, &rn.prescribed})
+                  &rn.m_ext_old, &rn.m_contact, &rn.m_contact_old, &rn.prescribed})
     a->resize(total, Vec3::Zero());
   rn.constraint.resize(total, {0, 0, 0});
   const int ne = b.size();

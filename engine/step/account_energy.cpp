@@ -85,6 +85,9 @@ void rod_sums(const Model& m, const StepTimes& st, const RodBatch& b, Sums& acc)
     const Vec3 dtheta = h * rn.omega_old[r];
     acc[1] += 0.5 * dtheta.dot(rn.m_int_old[r] + rn.m_int[r]);
     acc[3] += 0.5 * dtheta.dot(rn.m_ext_old[r] + rn.m_ext[r]);
+    // Friction's moment on the section works on its rotation (as a ball's
+    // contact torque): the work it does is taken from the dissipation.
+    acc[5] -= 0.5 * dtheta.dot(rn.m_contact_old[r] + rn.m_contact[r]);
     acc[0] += h > 0 ? 0.5 * rn.omega_old[r].dot(rn.L[r])
                     : 0.5 * rn.omega_old[r].dot(rn.spatial_inertia(r) * rn.omega_old[r]);
   }
@@ -174,6 +177,7 @@ void account_energy(Model& m, const StepTimes& st, Energies& e) {
   for (RigidBody& rb : m.rigid) std::swap(rb.contact_torque_old, rb.contact_torque);
   std::swap(m.rod_nodes.m_int_old, m.rod_nodes.m_int);
   std::swap(m.rod_nodes.m_ext_old, m.rod_nodes.m_ext);
+  std::swap(m.rod_nodes.m_contact_old, m.rod_nodes.m_contact);
   std::swap(s.f_int_old, s.f_int);
   std::swap(s.f_hg_old, s.f_hg);
   std::swap(s.f_ext_old, s.f_ext);

@@ -1,7 +1,7 @@
-# bad input: rod self-contact (issue 15: a rod meets analytic surfaces only, yet)
+# bad input: a rod against a solid body (issue 15: rods meet analytic surfaces, rods and themselves, not solids yet)
 # line: 24
 # key: contacts.0.pair
-# message: contact of the rod 'wire' with itself is not implemented yet
+# message: contact of the rod 'wire' with 'block' is not implemented yet
 end_time: 1.0e-3
 materials:
   steel:
@@ -16,10 +16,10 @@ bodies:
     element: rod
     section: {radius: 0.001}
     mesh: {generate: rod, length: 0.1, cells: 10, axis: x}
-  - name: floor
-    type: surface
-    shape:
-      plane: {point: [0, 0, -0.01], normal: [0, 0, 1]}
+  - name: block
+    type: deformable
+    material: steel
+    mesh: {generate: box, size: [0.1, 0.1, 0.01], cells: [2, 2, 1], origin: [0, -0.05, -0.02]}
 contacts:
-  - pair: [wire, wire]
+  - pair: [wire, block]
 output: {frames: 0}

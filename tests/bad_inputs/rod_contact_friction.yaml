@@ -1,7 +1,7 @@
-# bad input: friction on a rod against a surface (issue 15: frictionless only, yet)
+# bad input: orthotropic friction on a rod (isotropic only)
 # line: 25
 # key: contacts.0.friction
-# message: friction on the rod 'wire' is not implemented yet
+# message: orthotropic friction on the rod 'wire' is not implemented
 end_time: 1.0e-3
 materials:
   steel:
@@ -22,5 +22,5 @@ bodies:
       plane: {point: [0, 0, -0.01], normal: [0, 0, 1]}
 contacts:
   - pair: [wire, floor]
-    friction: 0.3
+    friction: [0.3, 0.2]
 output: {frames: 0}

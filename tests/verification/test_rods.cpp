@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/cli.hpp"
+#include "contact/rod_contact.hpp"
 #include "study/measures.hpp"
 #include "verification_support.hpp"
 
@@ -63,8 +64,8 @@ TEST(Rods, CantileverTipLoadMatchesEulerBernoulli) {
   const double delta = 0.002 * 0.1;  // the table's area
   EXPECT_NEAR(tip.y(), delta, 1e-9 * delta + 1e-12);
   const double P = 3 * EI * delta / (L * L * L);
-  std::printf("cantilever: reaction %.6g N, Euler-Bernoulli %.6g N, ratio %.5f\n", reaction.y(),
-              P, reaction.y() / P);
+  std::printf("cantilever: reaction %.6g N, Euler-Bernoulli %.6g N, ratio %.5f\n", reaction.y(), P,
+              reaction.y() / P);
   EXPECT_NEAR(reaction.y() / P, 1.0, 0.01);
   EXPECT_LT(std::abs(r.energies.error), 1e-3);
 }
@@ -154,8 +155,8 @@ TEST(Rods, AxialWaveSpeed) {
   });
   ASSERT_GE(flips.size(), 4u);
   const double c = 6.0 * 1.0 / (flips[3] - flips[0]);
-  std::printf("axial wave: c %.6g m/s, sqrt(E/rho) %.6g m/s (%zu flips)\n", c,
-              std::sqrt(kE / kRho), flips.size());
+  std::printf("axial wave: c %.6g m/s, sqrt(E/rho) %.6g m/s (%zu flips)\n", c, std::sqrt(kE / kRho),
+              flips.size());
   EXPECT_NEAR(c / std::sqrt(kE / kRho), 1.0, 0.01);
 }
 
@@ -189,20 +190,20 @@ Vec3 total_angular_momentum(const Model& m) {
 TEST(Rods, FreeSpinningRodConservesEnergyAndMomentum) {
   Vec3 H0 = Vec3::Zero();
   double dH = 0, dq = 0, worst_error = 0, max_strain = 0;
-  const RunResult r = test::run_scene(
-      "rod_spin", kSpin, {}, [&](const Simulation& s) {
-        const Model& m = s.model();
-        const Vec3 H = total_angular_momentum(m);
-        if (s.times().step == 0) H0 = H;
-        dH = std::max(dH, (H - H0).norm() / H0.norm());
-        for (const auto& q : m.rod_nodes.q) dq = std::max(dq, std::abs(q.norm() - 1));
-        if (s.times().step > 0) worst_error = std::max(worst_error, std::abs(s.energies().error));
-        max_strain = std::max(max_strain, s.energies().internal);
-      });
+  const RunResult r = test::run_scene("rod_spin", kSpin, {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    const Vec3 H = total_angular_momentum(m);
+    if (s.times().step == 0) H0 = H;
+    dH = std::max(dH, (H - H0).norm() / H0.norm());
+    for (const auto& q : m.rod_nodes.q) dq = std::max(dq, std::abs(q.norm() - 1));
+    if (s.times().step > 0) worst_error = std::max(worst_error, std::abs(s.energies().error));
+    max_strain = std::max(max_strain, s.energies().internal);
+  });
   ASSERT_EQ(r.status, "completed");
-  std::printf("spinning rod: %ld steps, |dH|/|H| %.3g, |q|-1 %.3g, worst energy_error %.3g, "
-              "largest strain energy %.3g J of kinetic %.3g J\n",
-              static_cast<long>(r.steps), dH, dq, worst_error, max_strain, r.energies.kinetic);
+  std::printf(
+      "spinning rod: %ld steps, |dH|/|H| %.3g, |q|-1 %.3g, worst energy_error %.3g, "
+      "largest strain energy %.3g J of kinetic %.3g J\n",
+      static_cast<long>(r.steps), dH, dq, worst_error, max_strain, r.energies.kinetic);
   EXPECT_GE(r.steps, 10000);
   EXPECT_LT(dH, 1e-3);
   EXPECT_LT(dq, 1e-12);
@@ -265,10 +266,11 @@ TEST(Rods, EndMomentRollsTheRodIntoAnArc) {
   const double slope_end = tm_end / tt, slope_start = tm_start / tt;
   const double R = L / theta;
   const Vec3 arc_end(R * std::sin(theta), R * (1 - std::cos(theta)), 0);
-  std::printf("roll-up to %.4g pi: dM/dtheta %.6g (end), %.6g (clamp), EI / L %.6g; tip %.3g L "
-              "from the arc's end; energy error %.2g\n",
-              theta / std::numbers::pi, slope_end, slope_start, EI / L, (tip - arc_end).norm() / L,
-              r.energies.error);
+  std::printf(
+      "roll-up to %.4g pi: dM/dtheta %.6g (end), %.6g (clamp), EI / L %.6g; tip %.3g L "
+      "from the arc's end; energy error %.2g\n",
+      theta / std::numbers::pi, slope_end, slope_start, EI / L, (tip - arc_end).norm() / L,
+      r.energies.error);
   EXPECT_NEAR(theta, 1.75 * std::numbers::pi, 1e-9);
   EXPECT_NEAR(slope_end / (EI / L), 1.0, 0.01);
   EXPECT_NEAR(slope_start / (EI / L), -1.0, 0.01);
@@ -308,7 +310,8 @@ bodies:
     material: steel
     element: rod
     section: {radius: 0.005}
-    mesh: {generate: rod, points: [)" + points + R"(]}
+    mesh: {generate: rod, points: [)" +
+         points + R"(]}
     initial_velocity: [0, 0, -1.0]
   - name: floor
     type: surface
@@ -333,10 +336,11 @@ TEST(Rods, DroppedOnAPlaneItsCentrelineStaysARadiusAway) {
   });
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
   const double t_star = (std::sqrt(1 + 2 * g * h) - 1) / g;
-  std::printf("rod drop: first contact %.6g ms (ballistic %.6g ms, step %.3g us), lowest "
-              "centreline %.12g m (radius %g), contact work %.4g J, worst energy error %.2g\n",
-              first_contact * 1e3, t_star * 1e3, dt * 1e6, lowest, r0, r.energies.contact_work,
-              worst_error);
+  std::printf(
+      "rod drop: first contact %.6g ms (ballistic %.6g ms, step %.3g us), lowest "
+      "centreline %.12g m (radius %g), contact work %.4g J, worst energy error %.2g\n",
+      first_contact * 1e3, t_star * 1e3, dt * 1e6, lowest, r0, r.energies.contact_work,
+      worst_error);
   EXPECT_NEAR(first_contact, t_star, 2 * dt);
   EXPECT_GT(lowest, r0 * (1 - 1e-12));
   EXPECT_GT(r.energies.contact_work, 0.0);
@@ -346,6 +350,175 @@ TEST(Rods, DroppedOnAPlaneItsCentrelineStaysARadiusAway) {
 // The same tumbling rod, held at one end's rotations and positions and
 // driven at the other (a helix this time, for the curved reference): 1 and
 // 2 threads give the same bits.
+// Two crossing rods pressed together: a beam along x on supports at both
+// ends (one of them free to slide along x, so no membrane force), and a
+// shorter rod across it along y, 1 um above it, whose ends are moved down by
+// delta along a velocity table (up and back to 0 over 2T, as kCantilever:
+// at rest after it, with a vibration of relative amplitude ~ 4 / (omega T)^2
+// ~ 1e-3 of the beam's first mode, 204 Hz). 21 and 11 cells: the crossing is
+// inside a segment of each. Three-point bending of both spans in series:
+// F = delta / (L_a^3 + L_b^3) * 48 EI less the 1 um closed first.
+std::string crossing_scene(double mu, double slide_speed) {
+  // The cross's ends: down by delta = 100 um over 2T = 0.12 s; then, when
+  // sliding, along x from 0.14 s (a ramp to slide_speed over 0.01 s), their
+  // sections held (a rod free to turn about its axis would roll, not slide).
+  const std::string v = std::to_string(slide_speed);
+  const std::string held = slide_speed > 0 ? "\n    fix: [rx, ry, rz]" : "";
+  const std::string table = slide_speed > 0
+                                ? "[[0, 0, 0, 0], [0.06, 0, 0, -0.00166666667], [0.12, 0, 0, 0], "
+                                  "[0.14, 0, 0, 0], [0.15, " +
+                                      v + ", 0, 0], [0.19, " + v + ", 0, 0]]"
+                                : "[[0, 0, 0, 0], [0.06, 0, 0, -0.00166666667], [0.12, 0, 0, 0]]";
+  return std::string(R"(
+end_time: )") +
+         (slide_speed > 0 ? "0.19" : "0.14") + R"(
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+bodies:
+  - name: beam
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.002}
+    mesh: {generate: rod, length: 0.2, cells: 21, axis: x, origin: [-0.1, 0, 0]}
+  - name: cross
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.002}
+    mesh: {generate: rod, length: 0.1, cells: 11, axis: y, origin: [0, -0.05, 0.004001]}
+contacts:
+  - pair: [beam, cross]
+    friction: )" +
+         std::to_string(mu) + R"(
+boundary_conditions:
+  - nodes: {body: beam, group: start}
+    fix: [x, y, z]
+  - nodes: {body: beam, group: end}
+    fix: [y, z]
+  - nodes: {body: cross, group: start}
+    motion: {table: )" +
+         table + "}" + held + R"(
+  - nodes: {body: cross, group: end}
+    motion: {table: )" +
+         table + "}" + held + R"(
+output: {frames: 0}
+)";
+}
+
+// The energy balance of a run in which the rods come into contact once,
+// slowly: the step that stops the approach shows a one-step error (the
+// kinetic energy at t^n is that of v^n = (v^{n-1/2} + v^{n+1/2}) / 2, short
+// by m |dv|^2 / 8 of an impulse dv that the contact work counts; the known
+// defect of account_energy.cpp that the rigid ball's note there explains),
+// large against the tiny energies of that moment. Kept apart: the steps up
+// to two after the first contact; every other step after the grace steps
+// (kEnergyGraceSteps) must balance.
+struct ContactEnergyError {
+  long first_contact = -1;
+  double at_contact = 0, elsewhere = 0;
+  void add(const Simulation& s) {
+    const long n = s.times().step;
+    if (first_contact < 0 && s.model().contacts[0].active > 0) first_contact = n;
+    if (n < kEnergyGraceSteps) return;
+    const double e = std::abs(s.energies().error);
+    double& worst = first_contact >= 0 && n <= first_contact + 2 ? at_contact : elsewhere;
+    worst = std::max(worst, e);
+  }
+};
+
+// The closest distance between the centrelines of bodies 0 and 1.
+double closest_centrelines(const Model& m) {
+  const Body &a = m.bodies[0], &b = m.bodies[1];
+  double closest = 1e9;
+  for (int i = a.first_node; i + 1 < a.first_node + a.node_count; ++i)
+    for (int j = b.first_node; j + 1 < b.first_node + b.node_count; ++j)
+      closest = std::min(
+          closest,
+          closest_points(m.state.x[i], m.state.x[i + 1], m.state.x[j], m.state.x[j + 1]).distance);
+  return closest;
+}
+
+TEST(Rods, CrossingRodsPressedTogetherBalanceTheLoad) {
+  const double r0 = 0.002, La = 0.2, Lb = 0.1, T = 0.06, vz = 0.00166666667;
+  const double delta = vz * T;  // the ends' travel, 100 um
+  const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
+  const double F_expected = (delta - 1e-6) * 48 * EI / (La * La * La + Lb * Lb * Lb);
+  double closest = 1e9, contact = 0, support = 0;
+  ContactEnergyError energy;
+  const RunResult r =
+      test::run_scene("rod_crossing", crossing_scene(0, 0), {}, [&](const Simulation& s) {
+        const Model& m = s.model();
+        const Body& a = m.bodies[0];
+        closest = std::min(closest, closest_centrelines(m));
+        contact = m.contacts[0].normal_force;
+        // The supports' reaction: f_ext at t^n on the beam's held ends (no
+        // gravity here), as the reaction probe reads it.
+        support = m.state.f_ext_old[a.first_node].z() +
+                  m.state.f_ext_old[a.first_node + a.node_count - 1].z();
+        energy.add(s);
+      });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf(
+      "crossing rods: contact %.6g N, supports %.6g N, 3-point bending in series %.6g N; "
+      "closest centrelines %.9g mm (2r %.9g), worst energy error %.2g (%.2g at the first "
+      "contact), %ld steps\n",
+      contact, support, F_expected, closest * 1e3, 2 * r0 * 1e3, energy.elsewhere,
+      energy.at_contact, r.steps);
+  // At rest: the supports hold the contact force (vibration ~1e-3).
+  EXPECT_NEAR(support / contact, 1.0, 0.01);
+  // Euler-Bernoulli (shear adds 0.1%, the rods' discretisation less).
+  EXPECT_NEAR(contact / F_expected, 1.0, 0.02);
+  // The velocity-level solve holds the predicted gap at 0: what is left is
+  // the change of the closest points over a step (second order).
+  EXPECT_GT(closest, 2 * r0 * (1 - 1e-6));
+  // 1%, as the other contact tests: the balance's second-order error
+  // (measured 0.13% here, in the steps after the first contact).
+  EXPECT_LT(energy.elsewhere, 0.01);
+}
+
+// The same crossing with friction, then the cross pulled along the beam's
+// axis at 10 mm/s: once it slides, the tangential force is mu times the
+// normal one (the bi-potential law's Coulomb cone) and friction dissipates
+// mu F_n times the distance slid.
+TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
+  const double mu = 0.3, r0 = 0.002;
+  double closest = 1e9, ratio_lo = 1e9, ratio_hi = 0, fn_end = 0;
+  ContactEnergyError energy;
+  const RunResult r =
+      test::run_scene("rod_sliding", crossing_scene(mu, 0.01), {}, [&](const Simulation& s) {
+        const Model& m = s.model();
+        closest = std::min(closest, closest_centrelines(m));
+        energy.add(s);
+        // Sliding from 0.155 s (the ramp done): the last 35 ms.
+        const ContactPair& p = m.contacts[0];
+        if (s.times().t > 0.155 && p.normal_force > 0) {
+          const double ratio = p.tangential_force.norm() / p.normal_force;
+          ratio_lo = std::min(ratio_lo, ratio);
+          ratio_hi = std::max(ratio_hi, ratio);
+          fn_end = p.normal_force;
+        }
+      });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf(
+      "rods sliding: |F_t| / F_n in [%.6g, %.6g] (mu %g) at F_n %.4g N; friction %.4g J; "
+      "closest centrelines %.9g mm; worst energy error %.2g (%.2g at the first contact); "
+      "%ld steps\n",
+      ratio_lo, ratio_hi, mu, fn_end, r.energies.friction, closest * 1e3, energy.elsewhere,
+      energy.at_contact, r.steps);
+  // Sliding: on the cone's edge (the local solve's tolerance, 1e-6).
+  EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
+  EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
+  // Dissipated: mu F_n times the distance slid, 4.5e-4 m (the ramp's 5e-5
+  // and 0.04 s at 10 mm/s); the cross bends 3 um along x before it slides
+  // and F_n changes a little while it does: 2%.
+  EXPECT_NEAR(r.energies.friction / (mu * fn_end * 4.5e-4), 1.0, 0.02);
+  EXPECT_GT(closest, 2 * r0 * (1 - 1e-6));
+  // 1%, as the other contact tests: the balance's second-order error
+  // (measured 0.13% here, in the steps after the first contact).
+  EXPECT_LT(energy.elsewhere, 0.01);
+}
+
 const char* kHelix = R"(
 end_time: 1.0e-3
 materials:

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
+#include "contact/rod_contact.hpp"
 
 // Counts heap allocations so that a test can check that queries make none.
 namespace {
@@ -746,4 +749,80 @@ TEST(ContactGeometry, CornerOrderDoesNotMatter) {
 }
 
 }  // namespace
+
+// ------------------------------------------------- segment closest points
+// (rod contact, contact/rod_contact.hpp)
+
+TEST(SegmentClosest, CrossingParallelAndDegenerateCases) {
+  // Perpendicular segments crossing 0.3 apart at their middles.
+  SegmentClosest c = closest_points({-1, 0, 0}, {1, 0, 0}, {0, -1, 0.3}, {0, 1, 0.3});
+  EXPECT_DOUBLE_EQ(c.s, 0.5);
+  EXPECT_DOUBLE_EQ(c.t, 0.5);
+  EXPECT_DOUBLE_EQ(c.distance, 0.3);
+  // Parallel, overlapping over x in [0.5, 1]: the middle of the overlap,
+  // from either side and with the second segment reversed.
+  c = closest_points({0, 0, 0}, {1, 0, 0}, {0.5, 0.2, 0}, {1.5, 0.2, 0});
+  EXPECT_DOUBLE_EQ(c.s, 0.75);
+  EXPECT_DOUBLE_EQ(c.t, 0.25);
+  EXPECT_DOUBLE_EQ(c.distance, 0.2);
+  c = closest_points({0, 0, 0}, {1, 0, 0}, {1.5, 0.2, 0}, {0.5, 0.2, 0});
+  EXPECT_DOUBLE_EQ(c.s, 0.75);
+  EXPECT_DOUBLE_EQ(c.t, 0.75);
+  // Parallel and apart along their line: the nearest ends.
+  c = closest_points({0, 0, 0}, {1, 0, 0}, {2, 0.1, 0}, {3, 0.1, 0});
+  EXPECT_DOUBLE_EQ(c.s, 1.0);
+  EXPECT_DOUBLE_EQ(c.t, 0.0);
+  EXPECT_DOUBLE_EQ(c.distance, std::hypot(1.0, 0.1));
+  // A segment of zero length (a point) against a segment.
+  c = closest_points({0.25, 1, 0}, {0.25, 1, 0}, {0, 0, 0}, {1, 0, 0});
+  EXPECT_DOUBLE_EQ(c.t, 0.25);
+  EXPECT_DOUBLE_EQ(c.distance, 1.0);
+}
+
+// Random segments against a search over (s, t): the distance is convex in
+// (s, t), so a grid of 201 x 201 and a local refinement around its best
+// point find the minimum to round-off; the closed form must not be above it
+// (it is the exact minimum).
+TEST(SegmentClosest, MatchesASearchOnRandomSegments) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto point = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 p0 = point(), q0 = point();
+    // Every fourth pair nearly parallel (directions 1e-9 apart).
+    const Vec3 p1 = point();
+    const Vec3 q1 = k % 4 == 0 ? Vec3(q0 + (p1 - p0) * 0.7 + Vec3::Constant(1e-9)) : point();
+    const SegmentClosest c = closest_points(p0, p1, q0, q1);
+    auto dist = [&](double s, double t) {
+      return (p0 + s * (p1 - p0) - q0 - t * (q1 - q0)).norm();
+    };
+    double best = 1e9, bs = 0, bt = 0;
+    for (int i = 0; i <= 200; ++i)
+      for (int j = 0; j <= 200; ++j)
+        if (const double d = dist(i / 200.0, j / 200.0); d < best) {
+          best = d;
+          bs = i / 200.0;
+          bt = j / 200.0;
+        }
+    for (double h = 1.0 / 200; h > 1e-12; h /= 2)
+      for (int it = 0; it < 4; ++it)
+        for (double ds : {-h, 0.0, h})
+          for (double dt : {-h, 0.0, h}) {
+            const double s = std::clamp(bs + ds, 0.0, 1.0), t = std::clamp(bt + dt, 0.0, 1.0);
+            if (const double d = dist(s, t); d < best) {
+              best = d;
+              bs = s;
+              bt = t;
+            }
+          }
+    // The distance is that of the points (s, t) (so never below the true
+    // minimum), and not above the search's best by more than round-off.
+    EXPECT_NEAR(c.distance, dist(c.s, c.t), 1e-15);
+    EXPECT_LE(c.distance, best + 1e-12) << "pair " << k;
+    worst = std::max(worst, c.distance - best);
+  }
+  std::printf("segment closest points: worst excess over the search %.3g\n", worst);
+}
+
 }  // namespace impact
