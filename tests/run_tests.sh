@@ -10,6 +10,8 @@
 # of inputs each (tests/fuzz/run_fuzzers.sh). The CI-like presets (ci,
 # asan, tsan, fuzz) build the libraries as unity builds (IMPACT_UNITY,
 # CMakeLists.txt), which a build from scratch needs less time for.
+# The `long` tests (the full-size 3D Taylor bar, about 2 minutes; its
+# CI-sized mesh runs in test_taylor_bar) run with IMPACT_LONG=1.
 # IMPACT_SKIP_ASAN=1, IMPACT_SKIP_TSAN=1, IMPACT_SKIP_FUZZ=1 skip those
 # passes (a quicker local run).
 set -euo pipefail
@@ -18,7 +20,9 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc)
 cmake --preset ci >/dev/null
 cmake --build --preset ci -j "$jobs"
-ctest --preset ci -j "$jobs" "$@"
+long=(-LE long)
+[ "${IMPACT_LONG:-0}" = "1" ] && long=()
+ctest --preset ci -j "$jobs" "${long[@]}" "$@"
 if [ "${IMPACT_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan -DIMPACT_WERROR=ON >/dev/null
   cmake --build --preset asan -j "$jobs"

@@ -519,6 +519,99 @@ TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
   EXPECT_LT(energy.elsewhere, 0.01);
 }
 
+// Self-contact: a soft rod bent into a hairpin in the x-z plane, one leg
+// (80 mm) on a floor, the other 2 R0 = 10 mm above it, joined by a half
+// circle of radius R0; under gravity the upper leg sags onto the lower one
+// (a cantilever of this stiffness would sag 20 mm statically; the gap is 8
+// mm) and lies along it: parallel segments in contact, friction 0.3 on both
+// pairs. Segments with less than pi r of rod between them are not tested
+// (contact/rod_contact.hpp); the legs are a half circle (pi R0 = 5 pi r)
+// apart at the bend.
+std::string hairpin_scene() {
+  const double r0 = 0.005, L = 0.08;
+  std::string points;
+  auto add = [&](double x, double z) {
+    points +=
+        (points.empty() ? "[" : ", [") + std::to_string(x) + ", 0, " + std::to_string(z) + "]";
+  };
+  for (int k = 0; k <= 30; ++k) add(L * (30 - k) / 30, 2 * r0);  // the upper leg, towards the bend
+  for (int k = 1; k < 16; ++k) {  // the half circle about (0, R0), through x < 0
+    const double a = std::numbers::pi / 2 + std::numbers::pi * k / 16;
+    add(r0 * std::cos(a), r0 + r0 * std::sin(a));
+  }
+  for (int k = 0; k <= 30; ++k) add(L * k / 30, 0);  // the lower leg
+  return R"(
+end_time: 0.4
+gravity: [0, 0, -9.81]
+materials:
+  soft: {model: elastic, young: 1.0e7, poisson: 0.45, density: 1000}
+bodies:
+  - name: pin
+    type: deformable
+    material: soft
+    element: rod
+    section: {radius: 0.001}
+    mesh: {generate: rod, points: [)" +
+         points + R"(]}
+  - name: floor
+    type: surface
+    shape: {plane: {point: [0, 0, -0.001], normal: [0, 0, 1]}}
+contacts:
+  - {pair: [pin, pin], friction: 0.3}
+  - {pair: [pin, floor], friction: 0.3}
+output: {frames: 0}
+)";
+}
+
+// The closest distance between the centrelines of a rod's segments that
+// self-contact tests (more than pi r of rod between them).
+double closest_self(const Model& m, double r0) {
+  const Body& b = m.bodies[0];
+  const int n = b.node_count - 1;  // an open rod's segments, in order
+  std::vector<double> arc(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int e = 0; e < n; ++e)
+    arc[e + 1] = arc[e] + (m.info.X[b.first_node + e + 1] - m.info.X[b.first_node + e]).norm();
+  double closest = 1e9;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (arc[j] - arc[i + 1] < std::numbers::pi * r0) continue;
+      const int a = b.first_node + i, c = b.first_node + j;
+      closest = std::min(
+          closest,
+          closest_points(m.state.x[a], m.state.x[a + 1], m.state.x[c], m.state.x[c + 1]).distance);
+    }
+  return closest;
+}
+
+TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
+  const double r0 = 0.001;
+  double closest = 1e9, first = -1;
+  ContactEnergyError energy;
+  const RunResult r = test::run_scene("rod_hairpin", hairpin_scene(), {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    closest = std::min(closest, closest_self(m, r0));
+    if (first < 0 && m.contacts[0].active > 0) first = s.times().t;
+    energy.add(s);
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf(
+      "hairpin: legs first touch at %.4g s; closest centrelines %.9g mm (2r %g); friction "
+      "%.4g J, contact work %.4g J; worst energy error %.2g (%.2g at the first contact); "
+      "%ld steps\n",
+      first, closest * 1e3, 2 * r0 * 1e3, r.energies.friction, r.energies.contact_work,
+      energy.elsewhere, energy.at_contact, r.steps);
+  EXPECT_GT(first, 0.0);  // the legs met
+  // The solve holds the gap of the two segments' closest points at x^n; the
+  // segments turn relative to each other during the step, which moves
+  // those points: a penetration of second order in the step that the next
+  // step's gap takes back (measured 3e-4 of 2r as the sagging leg lands,
+  // where it arrives at 0.4 m/s, 3.5 um a step).
+  EXPECT_GT(closest, 2 * r0 * (1 - 1e-3));
+  EXPECT_GE(r.energies.friction, 0.0);
+  // 2%, as the issue's self-contact bound.
+  EXPECT_LT(energy.elsewhere, 0.02);
+}
+
 const char* kHelix = R"(
 end_time: 1.0e-3
 materials:
@@ -545,10 +638,11 @@ struct Snapshot {
   double error = 0;
 };
 
-Snapshot run_helix(int threads) {
+Snapshot run_rod_scene(const std::string& name, const std::string& scene,
+                       const std::vector<std::string>& sets, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   Snapshot out;
-  const RunResult r = test::run_scene("rod_helix", kHelix, {}, [&](const Simulation& s) {
+  const RunResult r = test::run_scene(name, scene, sets, [&](const Simulation& s) {
     out.x = s.model().state.x;
     out.q = s.model().rod_nodes.q;
   });
@@ -557,15 +651,27 @@ Snapshot run_helix(int threads) {
   return out;
 }
 
-TEST(Rods, OneAndTwoThreadsBitwise) {
-  const Snapshot a = run_helix(1), b = run_helix(2);
+void expect_bitwise(const Snapshot& a, const Snapshot& b) {
   ASSERT_EQ(a.x.size(), b.x.size());
   EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Vec3)), 0);
   for (std::size_t r = 0; r < a.q.size(); ++r)
     EXPECT_EQ(std::memcmp(a.q[r].coeffs().data(), b.q[r].coeffs().data(), 4 * sizeof(double)), 0);
   EXPECT_EQ(a.error, b.error);
+}
+
+TEST(Rods, OneAndTwoThreadsBitwise) {
+  const Snapshot a = run_rod_scene("rod_helix", kHelix, {}, 1),
+                 b = run_rod_scene("rod_helix", kHelix, {}, 2);
+  expect_bitwise(a, b);
   std::printf("helix: energy_error %.3g\n", a.error);
   EXPECT_LT(std::abs(a.error), 1e-2);
+}
+
+// The hairpin to 0.05 s: self-contact with friction since 0.034 s.
+TEST(Rods, SelfContactOneAndTwoThreadsBitwise) {
+  const std::vector<std::string> sets = {"end_time=0.05"};
+  expect_bitwise(run_rod_scene("rod_hairpin_1", hairpin_scene(), sets, 1),
+                 run_rod_scene("rod_hairpin_2", hairpin_scene(), sets, 2));
 }
 
 }  // namespace
