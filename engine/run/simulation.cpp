@@ -298,6 +298,24 @@ bool Simulation::check_stability(std::string& why) {
           (stable_step() < check_.dt_min ? ", lowered by penalty springs)" : ")");
     return false;
   }
+  // Contact creates no energy: the bi-potential's impulses dissipate, and a
+  // penalty spring gives back at most what it stored. Contact work below
+  // -10% of the largest energy (the balance's bound) is energy the contact
+  // put into the bodies, which the balance cannot see (it is one of its
+  // terms): stiff penalty springs chattering, a node caught deep in at one
+  // step and pushed out at the next (demos/studies/penalty_scale.yaml:
+  // -1.2 J on a 1.35 J impact at scale 10, -5.6 J at 30, the bar rebounding
+  // faster than it struck).
+  if (st.step >= kEnergyGraceSteps && energies_.contact_work < -0.1 * energies_.scale) {
+    const Energies& e = energies_;
+    why = at() + "contact created energy: contact_work " + fmt(e.contact_work) +
+          " J against the largest energy " + fmt(e.scale) +
+          " J (contact takes energy out, or stores and returns it)" +
+          (penalty_k_over_m_ > 0 ? "; the penalty springs are too stiff for this mesh: lower "
+                                   "contacts[].penalty.scale or use bipotential"
+                                 : "");
+    return false;
+  }
   return true;
 }
 

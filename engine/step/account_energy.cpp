@@ -3,11 +3,18 @@
 // Work of the internal, hourglass and external forces by the trapezoidal
 // rule on the last position increment (Belytschko, Liu & Moran 2000,
 // Sec. 6.2.3):  W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n),
-// x^n - x^{n-1} = dt_{n-1/2} v^{n-1/2}. Kinetic energy from the velocity at
-// t^n (velocity_at_n, model/step_types.hpp); a free rigid body's in the product form
-// of its half steps (below). Because these are measured differently from the
-// kinetic change, their sum drifts when the integration goes wrong: an
-// unstable run shows as a growing energy_error.
+// x^n - x^{n-1} = dt_{n-1/2} v^{n-1/2}. Kinetic energy at t^n in the
+// product form of the half steps, 1/2 m v^{n-1/2} . v^{n+1/2}, for nodes,
+// free rigid bodies and rod sections alike: for a constant step, K^n -
+// K^{n-1} = 1/2 v^{n-1/2} . M (v^{n+1/2} - v^{n-3/2}) is exactly the
+// trapezoidal work of the forces at t^{n-1} and t^n over that increment,
+// impulses included, so the balance measures only what the integration
+// gets wrong (a varying step, a non-linear law, an instability). Before
+// 2026-12-21 the nodes' kinetic energy was |v^n|^2 / 2 of the interpolated
+// v^n (velocity_at_n): m |dv|^2 / 8 high at an impulse dv, which stopped a
+// rod landing flat as unstable (19% in one step) and showed 3-15% spikes
+// for penalty springs ringing at omega dt ~ 1.8 that were stable
+// (test_penalty). An unstable run still shows as a growing energy_error.
 //
 // Sums run over fixed node blocks per body, in order: the same result for any
 // thread count.
@@ -18,8 +25,8 @@
 #include <array>
 #include <cmath>
 
-#include "step/stages.hpp"
 #include "model/parallel_region.hpp"
+#include "step/stages.hpp"
 
 namespace impact {
 namespace {
@@ -59,8 +66,18 @@ Sums body_sums(const Model& m, const StepTimes& st, int first, int count) {
             acc[5] -= 0.5 * (dx - dw).dot(ft);
             acc[6] += 0.5 * dw.dot(fn + ft);
           }
-          const Vec3 vn = velocity_at_n(s, st, i);
-          acc[0] += 0.5 * s.mass[i] * vn.squaredNorm();
+          // Kinetic energy at t^n in the product form of the half steps,
+          // 1/2 m v^{n-1/2} . v^{n+1/2}, as for the free rigid bodies
+          // (below): with the trapezoidal work it is what central
+          // difference conserves, impulses included; |v^n|^2 of the
+          // interpolated v^n would be m |dv|^2 / 8 high at an impulse dv.
+          // At t = 0 the initial velocity after the impulses of t^0.
+          if (h > 0) {
+            acc[0] += 0.5 * s.mass[i] * s.v_old[i].dot(s.v[i]);
+          } else {
+            const Vec3 vn = velocity_at_n(s, st, i);
+            acc[0] += 0.5 * s.mass[i] * vn.squaredNorm();
+          }
         }
         return acc;
       },

@@ -27,8 +27,8 @@ struct Steps {
 
 // contact = false: the same bar without its contact pair (and the pair's
 // probe), in free flight.
-Steps run(const std::vector<std::string>& sets, std::string* status = nullptr,
-          bool contact = true) {
+Steps run(const std::vector<std::string>& sets, std::string* status = nullptr, bool contact = true,
+          double* contact_work = nullptr) {
   std::vector<std::string> all{"output.frames=0"};
   all.insert(all.end(), sets.begin(), sets.end());
   SceneDef def = load_scene(kBar, all);
@@ -55,6 +55,7 @@ Steps run(const std::vector<std::string>& sets, std::string* status = nullptr,
     EXPECT_EQ(r.status, "completed") << r.diagnostic;
   s.steps = r.steps;
   s.duration = t1 - t0;
+  if (contact_work) *contact_work = r.energies.contact_work;
   return s;
 }
 
@@ -120,23 +121,41 @@ TEST(Penalty, StepShrinksWithStiffnessWhileBipotentialKeepsTheElementStep) {
   // as the bi-potential does (scale 1 here, measured 39.49 us, +0.5%).
   EXPECT_NEAR(pen[1].duration, 2 * 0.1 / c, 0.03 * 2 * 0.1 / c);
   // Where this baseline fails (OpenRadioss failed at scale 100 on the Taylor
-  // bar, REFERENCES.md): with the springs dominating, the step bound holds
-  // but at cfl 0.9 the springs ring at omega dt ~ 1.8 and the energy
-  // balance breaks: measured max |energy error| 0.17% at scale 3, then
-  // spikes of 3-15% at scales 10, 30, 100 (the run stops when one passes
-  // 10%, which one is chaotic under 1e-10 changes of dt). Asserted: above
-  // 1% at scale 30 (stopped or not), and below 0.5% at cfl 0.5 (measured
-  // 0.12%).
+  // bar, REFERENCES.md), at scale 30:
+  // - at the bi-potential's own step (1.66e-7 s, fixed, allow_unstable) the
+  //   springs have omega dt = 0.9 sqrt(4 + 2 scale) = 7 > 2: central
+  //   difference diverges and the run stops as unstable;
+  // - at its own stable step (cfl 0.9, which folds the springs in) the
+  //   integration is stable (omega dt <= 1.8) and the balance holds, but
+  //   the stiff springs chatter: a node caught deep in at one step is
+  //   pushed out at the next, and the contact gives the bar energy it never
+  //   took (contact work -0.156 J of 1.35 J by step 66): stopped by the
+  //   check that contact creates no energy (Simulation::check_stability);
+  // - at cfl 0.5 it completes: balance within 0.5% (measured 4.7e-6),
+  //   contact work -0.0095 J (-0.7%), bound -2% of the impact's 1.35 J.
+  // (With the kinetic energy of the interpolated v^n the cfl 0.9 run showed
+  // balance spikes of 3-15% instead, the m |dv|^2 / 8 of the springs'
+  // impulses: account_energy.cpp.)
   std::string status;
+  const Steps at_element_step = run({"contacts.0.method=penalty", "contacts.0.penalty.scale=30",
+                                     "time_step={fixed: 1.66e-7, allow_unstable: true}"},
+                                    &status);
+  std::printf("penalty scale    30 at the bi-potential's step: %s after %ld steps\n",
+              status.c_str(), at_element_step.steps);
+  EXPECT_EQ(status.rfind("unstable", 0), 0u) << status;
   const Steps stiff = run({"contacts.0.method=penalty", "contacts.0.penalty.scale=30"}, &status);
-  std::printf("penalty scale    30: %s, max |energy error| %.3g\n", status.c_str(),
-              stiff.max_energy_error);
-  EXPECT_GT(stiff.max_energy_error, 0.01) << status;
+  std::printf("penalty scale    30 at cfl 0.9: %s after %ld steps\n", status.c_str(), stiff.steps);
+  EXPECT_NE(status.find("contact created energy"), std::string::npos) << status;
+  double contact_work = 0;
   const Steps slow =
-      run({"contacts.0.method=penalty", "contacts.0.penalty.scale=30", "time_step.cfl=0.5"});
-  std::printf("penalty scale    30 at cfl 0.5: %ld steps, max |energy error| %.3g\n", slow.steps,
-              slow.max_energy_error);
+      run({"contacts.0.method=penalty", "contacts.0.penalty.scale=30", "time_step.cfl=0.5"},
+          nullptr, true, &contact_work);
+  std::printf(
+      "penalty scale    30 at cfl 0.5: %ld steps, max |energy error| %.3g, contact work "
+      "%.4g J\n",
+      slow.steps, slow.max_energy_error, contact_work);
   EXPECT_LT(slow.max_energy_error, 0.005);
+  EXPECT_GT(contact_work, -0.02 * 1.35);
 }
 
 }  // namespace

@@ -294,11 +294,11 @@ TEST(Rods, EndMomentRollsTheRodIntoAnArc) {
 // 1.4% at the worst step). A flat drop lands every node in one step: that
 // quarter of the whole energy trips the 10% stop (exit 3, a false alarm:
 // issue 14's note).
-std::string drop_scene() {
+std::string drop_scene(double slope = 0.004) {
   std::string points;
   for (int k = 0; k <= 25; ++k)
     points += (k ? ", [" : "[") + std::to_string(0.5 * k / 25) + ", 0, " +
-              std::to_string(0.006 + 0.002 * k / 25) + "]";
+              std::to_string(0.006 + slope * 0.5 * k / 25) + "]";
   return R"(
 end_time: 4.0e-3
 gravity: [0, 0, -9.81]
@@ -350,6 +350,21 @@ TEST(Rods, DroppedOnAPlaneItsCentrelineStaysARadiusAway) {
 // The same tumbling rod, held at one end's rotations and positions and
 // driven at the other (a helix this time, for the curved reference): 1 and
 // 2 threads give the same bits.
+// The same rod dropped flat: every node lands in the same step, which
+// stops the whole rod at once. The kinetic energy of the interpolated v^n
+// counted m |dv|^2 / 8 of that impulse twice over (19% of the energy in
+// one step: the run stopped as unstable at its landing); the product form
+// 1/2 m v^{n-1/2} . v^{n+1/2} (account_energy.cpp) balances the trapezoidal
+// contact work of the impulse to round-off.
+TEST(Rods, FlatRodLandingKeepsTheBalance) {
+  const RunResult r = test::run_scene("rod_drop_flat", drop_scene(0.0), {}, {});
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf("flat rod drop: max |energy error| %.3g, contact work %.4g J\n",
+              r.energies.max_abs_error, r.energies.contact_work);
+  EXPECT_GT(r.energies.contact_work, 0.0);
+  EXPECT_LT(r.energies.max_abs_error, 1e-9);  // measured 4.9e-11
+}
+
 // Two crossing rods pressed together: a beam along x on supports at both
 // ends (one of them free to slide along x, so no membrane force), and a
 // shorter rod across it along y, 1 um above it, whose ends are moved down by
@@ -406,27 +421,6 @@ output: {frames: 0}
 )";
 }
 
-// The energy balance of a run in which the rods come into contact once,
-// slowly: the step that stops the approach shows a one-step error (the
-// kinetic energy at t^n is that of v^n = (v^{n-1/2} + v^{n+1/2}) / 2, short
-// by m |dv|^2 / 8 of an impulse dv that the contact work counts; the known
-// defect of account_energy.cpp that the rigid ball's note there explains),
-// large against the tiny energies of that moment. Kept apart: the steps up
-// to two after the first contact; every other step after the grace steps
-// (kEnergyGraceSteps) must balance.
-struct ContactEnergyError {
-  long first_contact = -1;
-  double at_contact = 0, elsewhere = 0;
-  void add(const Simulation& s) {
-    const long n = s.times().step;
-    if (first_contact < 0 && s.model().contacts[0].active > 0) first_contact = n;
-    if (n < kEnergyGraceSteps) return;
-    const double e = std::abs(s.energies().error);
-    double& worst = first_contact >= 0 && n <= first_contact + 2 ? at_contact : elsewhere;
-    worst = std::max(worst, e);
-  }
-};
-
 // The closest distance between the centrelines of bodies 0 and 1.
 double closest_centrelines(const Model& m) {
   const Body &a = m.bodies[0], &b = m.bodies[1];
@@ -445,7 +439,6 @@ TEST(Rods, CrossingRodsPressedTogetherBalanceTheLoad) {
   const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
   const double F_expected = (delta - 1e-6) * 48 * EI / (La * La * La + Lb * Lb * Lb);
   double closest = 1e9, contact = 0, support = 0;
-  ContactEnergyError energy;
   const RunResult r =
       test::run_scene("rod_crossing", crossing_scene(0, 0), {}, [&](const Simulation& s) {
         const Model& m = s.model();
@@ -456,15 +449,12 @@ TEST(Rods, CrossingRodsPressedTogetherBalanceTheLoad) {
         // gravity here), as the reaction probe reads it.
         support = m.state.f_ext_old[a.first_node].z() +
                   m.state.f_ext_old[a.first_node + a.node_count - 1].z();
-        energy.add(s);
       });
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
   std::printf(
       "crossing rods: contact %.6g N, supports %.6g N, 3-point bending in series %.6g N; "
-      "closest centrelines %.9g mm (2r %.9g), worst energy error %.2g (%.2g at the first "
-      "contact), %ld steps\n",
-      contact, support, F_expected, closest * 1e3, 2 * r0 * 1e3, energy.elsewhere,
-      energy.at_contact, r.steps);
+      "closest centrelines %.9g mm (2r %.9g), max |energy error| %.2g, %ld steps\n",
+      contact, support, F_expected, closest * 1e3, 2 * r0 * 1e3, r.energies.max_abs_error, r.steps);
   // At rest: the supports hold the contact force (vibration ~1e-3).
   EXPECT_NEAR(support / contact, 1.0, 0.01);
   // Euler-Bernoulli (shear adds 0.1%, the rods' discretisation less).
@@ -473,8 +463,8 @@ TEST(Rods, CrossingRodsPressedTogetherBalanceTheLoad) {
   // the change of the closest points over a step (second order).
   EXPECT_GT(closest, 2 * r0 * (1 - 1e-6));
   // 1%, as the other contact tests: the balance's second-order error
-  // (measured 0.13% here, in the steps after the first contact).
-  EXPECT_LT(energy.elsewhere, 0.01);
+  // (measured 0.03-0.05%).
+  EXPECT_LT(r.energies.max_abs_error, 0.01);
 }
 
 // The same crossing with friction, then the cross pulled along the beam's
@@ -484,12 +474,10 @@ TEST(Rods, CrossingRodsPressedTogetherBalanceTheLoad) {
 TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
   const double mu = 0.3, r0 = 0.002;
   double closest = 1e9, ratio_lo = 1e9, ratio_hi = 0, fn_end = 0;
-  ContactEnergyError energy;
   const RunResult r =
       test::run_scene("rod_sliding", crossing_scene(mu, 0.01), {}, [&](const Simulation& s) {
         const Model& m = s.model();
         closest = std::min(closest, closest_centrelines(m));
-        energy.add(s);
         // Sliding from 0.155 s (the ramp done): the last 35 ms.
         const ContactPair& p = m.contacts[0];
         if (s.times().t > 0.155 && p.normal_force > 0) {
@@ -502,10 +490,9 @@ TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
   std::printf(
       "rods sliding: |F_t| / F_n in [%.6g, %.6g] (mu %g) at F_n %.4g N; friction %.4g J; "
-      "closest centrelines %.9g mm; worst energy error %.2g (%.2g at the first contact); "
-      "%ld steps\n",
-      ratio_lo, ratio_hi, mu, fn_end, r.energies.friction, closest * 1e3, energy.elsewhere,
-      energy.at_contact, r.steps);
+      "closest centrelines %.9g mm; max |energy error| %.2g; %ld steps\n",
+      ratio_lo, ratio_hi, mu, fn_end, r.energies.friction, closest * 1e3, r.energies.max_abs_error,
+      r.steps);
   // Sliding: on the cone's edge (the local solve's tolerance, 1e-6).
   EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
   EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
@@ -515,8 +502,8 @@ TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
   EXPECT_NEAR(r.energies.friction / (mu * fn_end * 4.5e-4), 1.0, 0.02);
   EXPECT_GT(closest, 2 * r0 * (1 - 1e-6));
   // 1%, as the other contact tests: the balance's second-order error
-  // (measured 0.13% here, in the steps after the first contact).
-  EXPECT_LT(energy.elsewhere, 0.01);
+  // (measured 0.03-0.05%).
+  EXPECT_LT(r.energies.max_abs_error, 0.01);
 }
 
 // Self-contact: a soft rod bent into a hairpin in the x-z plane, one leg
@@ -586,20 +573,17 @@ double closest_self(const Model& m, double r0) {
 TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
   const double r0 = 0.001;
   double closest = 1e9, first = -1;
-  ContactEnergyError energy;
   const RunResult r = test::run_scene("rod_hairpin", hairpin_scene(), {}, [&](const Simulation& s) {
     const Model& m = s.model();
     closest = std::min(closest, closest_self(m, r0));
     if (first < 0 && m.contacts[0].active > 0) first = s.times().t;
-    energy.add(s);
   });
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
   std::printf(
       "hairpin: legs first touch at %.4g s; closest centrelines %.9g mm (2r %g); friction "
-      "%.4g J, contact work %.4g J; worst energy error %.2g (%.2g at the first contact); "
-      "%ld steps\n",
+      "%.4g J, contact work %.4g J; max |energy error| %.2g; %ld steps\n",
       first, closest * 1e3, 2 * r0 * 1e3, r.energies.friction, r.energies.contact_work,
-      energy.elsewhere, energy.at_contact, r.steps);
+      r.energies.max_abs_error, r.steps);
   EXPECT_GT(first, 0.0);  // the legs met
   // The solve holds the gap of the two segments' closest points at x^n; the
   // segments turn relative to each other during the step, which moves
@@ -608,8 +592,8 @@ TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
   // where it arrives at 0.4 m/s, 3.5 um a step).
   EXPECT_GT(closest, 2 * r0 * (1 - 1e-3));
   EXPECT_GE(r.energies.friction, 0.0);
-  // 2%, as the issue's self-contact bound.
-  EXPECT_LT(energy.elsewhere, 0.02);
+  // 2%, as the issue's self-contact bound (measured 0.064%).
+  EXPECT_LT(r.energies.max_abs_error, 0.02);
 }
 
 const char* kHelix = R"(
