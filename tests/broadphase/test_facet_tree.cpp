@@ -1,16 +1,20 @@
 // FacetTree's own refit (level by level in parallel, issue 12: FCL's is a
 // serial recursion) against FCL's refit of the same tree: every box the
-// same numbers, after several deformations, on 1 and 2 threads.
+// same numbers, after several deformations, on 1 and 2 threads; and the
+// segment search of rod contact (SegmentSearch) against brute force.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "boundary_extraction.hpp"
 #include "box.hpp"
 #include "facet_tree.hpp"
 #include "mesh_fixtures.hpp"
+#include "segment_search.hpp"
 
 namespace bp = impact::broadphase;
 using Eigen::Vector3d;
@@ -90,6 +94,50 @@ TEST(FacetTree, RefitGivesFclsBoxes) {
     }
     EXPECT_EQ(tree.builds(), 1);
     EXPECT_EQ(tree.refits(), 3);
+  }
+}
+
+// SegmentSearch (rod contact): the hits of a box query are exactly the
+// segments whose swept box (the four end positions at both ends of the
+// step) overlaps it, by brute force, in increasing order, after the build
+// and after refits that carry the points far from where the tree grouped
+// them.
+TEST(SegmentSearch, QueriesMatchBruteForceOverSweptBoxes) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int points = 201;
+  std::vector<std::array<int, 2>> segments;
+  for (int k = 0; k + 1 < points; ++k) segments.push_back({k, k + 1});  // a polyline
+  bp::SegmentSearch search(segments, points);
+  std::vector<Vector3d> x0(points), x1(points);
+  for (int k = 0; k < points; ++k) x0[k] = Vector3d(0.01 * k, 0.1 * std::sin(0.1 * k), 0);
+  std::vector<int> stack, hits;
+  for (int round = 0; round < 4; ++round) {
+    for (int k = 0; k < points; ++k) x1[k] = x0[k] + 0.05 * Vector3d(u(rng), u(rng), u(rng));
+    search.update(x0, x1);
+    for (int q = 0; q < 50; ++q) {
+      const Vector3d c(u(rng), u(rng), u(rng));
+      const bp::Box box{c - Vector3d::Constant(0.1), c + Vector3d::Constant(0.1)};
+      hits.clear();
+      search.query(box, stack, hits);
+      std::vector<int> expected;
+      for (int k = 0; k < search.size(); ++k) {
+        bp::Box swept{x0[segments[k][0]], x0[segments[k][0]]};
+        for (int end : segments[k])
+          for (const Vector3d* y : {&x0[end], &x1[end]}) {
+            swept.lo = swept.lo.cwiseMin(*y);
+            swept.hi = swept.hi.cwiseMax(*y);
+          }
+        EXPECT_EQ(search.swept_box(k).lo, swept.lo);
+        EXPECT_EQ(search.swept_box(k).hi, swept.hi);
+        if (bp::overlaps(box, swept)) expected.push_back(k);
+      }
+      EXPECT_EQ(hits, expected) << "round " << round << ", query " << q;
+    }
+    // The next step starts where this one ended, folded back on itself.
+    for (int k = 0; k < points; ++k)
+      x0[k] =
+          Vector3d(x1[k].x() * std::cos(3.0 * round), x1[k].y(), x1[k].x() * std::sin(3.0 * round));
   }
 }
 
