@@ -581,9 +581,10 @@ TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
   std::printf(
       "hairpin: legs first touch at %.4g s; closest centrelines %.9g mm (2r %g); friction "
-      "%.4g J, contact work %.4g J; max |energy error| %.2g; %ld steps\n",
+      "%.4g J, contact work %.4g J; max |energy error| %.2g; %ld steps, %ld with the contact "
+      "sweeps unconverged\n",
       first, closest * 1e3, 2 * r0 * 1e3, r.energies.friction, r.energies.contact_work,
-      r.energies.max_abs_error, r.steps);
+      r.energies.max_abs_error, r.steps, r.contact_unconverged_steps);
   EXPECT_GT(first, 0.0);  // the legs met
   // The solve holds the gap of the two segments' closest points at x^n; the
   // segments turn relative to each other during the step, which moves
