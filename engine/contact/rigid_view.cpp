@@ -55,8 +55,7 @@ bool RigidView::add_flexibility(const ContactPoint& cp, Mat3& W) const {
     R[k] += c * arm(b, node, towards);
   };
   add(cp.node, 1.0, -cp.normal);
-  for (int i = 0; i < cp.masters; ++i)
-    add(cp.master_node[i], -cp.N[i], i < cp.same_side ? Vec3(-cp.normal) : cp.normal);
+  for (int i = 0; i < cp.masters; ++i) add(cp.master_node[i], -cp.N[i], master_towards(cp, i));
   for (int k = 0; k < nb; ++k)
     add_rigid_body_flexibility(W, C[k], R[k], m_->rigid[bodies[k]].mass, inv_inertia_[bodies[k]]);
   return nb > 0;

@@ -107,10 +107,8 @@ RodContactSearch::RodContactSearch(const Model& m) {
     const ContactPair& p = m.contacts[k];
     if (p.kind != ContactPair::Kind::rods) continue;
     RodSide a = side_of(m, p.a), b = side_of(m, p.b);
-    const std::vector<std::array<int, 2>> segments = b.segments;
-    const int points = b.nodes;
-    pairs_.push_back(
-        {k, p.a == p.b, std::move(a), std::move(b), broadphase::SegmentSearch(segments, points)});
+    broadphase::SegmentSearch tree(b.segments, b.nodes);
+    pairs_.push_back({k, p.a == p.b, std::move(a), std::move(b), std::move(tree)});
   }
 }
 
@@ -218,13 +216,14 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
 }
 
 std::vector<RodContactSearch::Overlap> RodContactSearch::initial_overlaps(const Model& m,
-                                                                          double tol) {
+                                                                          double relative_tol) {
   std::vector<Overlap> found;
   const auto& x = m.state.x;
   for (PairSearch& p : pairs_) {
     Overlap o;
     o.pair = p.pair;
-    const double distance = p.a.radius + p.b.radius;
+    const double distance = p.a.radius + p.b.radius, tol = relative_tol * distance;
+    o.tol = tol;
     candidates(p, m, x, [&](int i, int j) {
       const RodSide &a = p.a, &b = p.b;
       const SegmentClosest c =

@@ -43,15 +43,15 @@ class RodContactSearch {
   // segment of B).
   void detect(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out);
 
-  // Rod pairs whose centrelines are closer than the sum of their radii less
-  // tol at t = 0 (issue 14: refused unless allowed): per pair, the count of
-  // segment pairs and the deepest.
+  // Rod pairs whose centrelines are closer than the sum of their radii d
+  // less relative_tol d at t = 0 (issue 14: refused unless allowed): per
+  // pair, the count of segment pairs, the deepest and the tolerance.
   struct Overlap {
     int pair = -1, count = 0;
     int segment_a = -1, segment_b = -1;  // the deepest, element ids in their rods
-    double depth = 0;
+    double depth = 0, tol = 0;
   };
-  std::vector<Overlap> initial_overlaps(const Model& m, double tol);
+  std::vector<Overlap> initial_overlaps(const Model& m, double relative_tol);
 
   // The most contacts detect can append in one step (a bound for reserve).
   std::size_t most_contacts() const;

@@ -320,11 +320,6 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
         moved[sl][d] += w * dp[d];
       }
   };
-  // A master's contact point is +n from it, or -n on the slave's side (a
-  // rod segment's other node, ContactPoint::same_side).
-  auto towards = [](const ContactPoint& cp, int i) {
-    return i < cp.same_side ? Vec3(-cp.normal) : cp.normal;
-  };
   auto turn_section = [&](const ContactPoint& cp, int i, int node, int sl, const Vec3& dp) {
     Vec3 rho;
     const int r = section(cp, i, node, rho);
@@ -339,7 +334,7 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
     kick_one(cp.node, slots[k][0], -cp.normal, d);
     if (sections) turn_section(cp, -1, cp.node, slots[k][0], d);
     for (int i = 0; i < cp.masters; ++i) {
-      kick_one(cp.master_node[i], slots[k][1 + i], towards(cp, i), -cp.N[i] * d);
+      kick_one(cp.master_node[i], slots[k][1 + i], master_towards(cp, i), -cp.N[i] * d);
       if (sections) turn_section(cp, i, cp.master_node[i], slots[k][1 + i], -cp.N[i] * d);
     }
   };
@@ -353,7 +348,7 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   auto relative_velocity = [&](const ContactPoint& cp) {
     Vec3 u = point_velocity(cp, -1, cp.node, -cp.normal) - cp.surface_velocity;
     for (int i = 0; i < cp.masters; ++i)
-      u -= cp.N[i] * point_velocity(cp, i, cp.master_node[i], towards(cp, i));
+      u -= cp.N[i] * point_velocity(cp, i, cp.master_node[i], master_towards(cp, i));
     return u;
   };
   // Warm start (DESIGN.md): each contact begins with the impulse its (pair,

@@ -67,6 +67,12 @@ struct ContactPoint {
   std::array<double, kMaxMasters> N{};
 };
 
+// The way from master i of a contact to its contact point: +normal, or
+// -normal for a master on the slave's side (a rod segment's other node).
+inline Vec3 master_towards(const ContactPoint& cp, int i) {
+  return i < cp.same_side ? Vec3(-cp.normal) : cp.normal;
+}
+
 // The slave's weight w of a rod contact (ContactPoint), from its same-side
 // master's N = -(1 - w) / w; 1 for every other contact.
 inline double slave_weight(const ContactPoint& cp) {

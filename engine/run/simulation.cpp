@@ -178,12 +178,7 @@ Simulation::~Simulation() = default;
 void Simulation::refuse_initial_overlaps() {
   // Rods: centrelines closer than the sum of the radii, less 1e-6 of it.
   if (!rod_search_.empty()) {
-    double smallest = std::numeric_limits<double>::infinity();
-    for (const ContactPair& p : model_.contacts)
-      if (p.kind == ContactPair::Kind::rods)
-        smallest = std::min(smallest, p.rod_radius + p.rod_radius_b);
-    const double tol = 1e-6 * smallest;
-    for (const RodContactSearch::Overlap& o : rod_search_.initial_overlaps(model_, tol)) {
+    for (const RodContactSearch::Overlap& o : rod_search_.initial_overlaps(model_, 1e-6)) {
       const ContactDef& cd = model_.def.contacts[o.pair];
       if (cd.allow_initial_penetration) continue;
       const ContactPair& p = model_.contacts[o.pair];
@@ -193,7 +188,7 @@ void Simulation::refuse_initial_overlaps() {
                            model_.bodies[p.b].name + "' " + (o.count == 1 ? "is" : "are") +
                            " closer than the sum of their radii at t = 0, up to " + fmt(o.depth) +
                            " m (element " + std::to_string(o.segment_a) + " against element " +
-                           std::to_string(o.segment_b) + "); the tolerance is " + fmt(tol) +
+                           std::to_string(o.segment_b) + "); the tolerance is " + fmt(o.tol) +
                            " m: place them apart, or give the contact "
                            "allow_initial_penetration: true to run it so");
     }

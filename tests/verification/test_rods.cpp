@@ -472,10 +472,13 @@ TEST(Rods, CrossingRodsPressedTogetherBalanceTheLoad) {
 // normal one (the bi-potential law's Coulomb cone) and friction dissipates
 // mu F_n times the distance slid.
 TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
-  const double mu = 0.3, r0 = 0.002;
+  const double mu = 0.3, r0 = 0.002, speed = 0.01;
+  // The ends' travel along x: the ramp from 0.14 to 0.15 s, then the speed
+  // to 0.19 s (crossing_scene's table).
+  const double slid = 0.5 * speed * 0.01 + speed * 0.04;
   double closest = 1e9, ratio_lo = 1e9, ratio_hi = 0, fn_end = 0;
   const RunResult r =
-      test::run_scene("rod_sliding", crossing_scene(mu, 0.01), {}, [&](const Simulation& s) {
+      test::run_scene("rod_sliding", crossing_scene(mu, speed), {}, [&](const Simulation& s) {
         const Model& m = s.model();
         closest = std::min(closest, closest_centrelines(m));
         // Sliding from 0.155 s (the ramp done): the last 35 ms.
@@ -496,10 +499,9 @@ TEST(Rods, CrossingRodsSlideAtMuTimesTheNormalForce) {
   // Sliding: on the cone's edge (the local solve's tolerance, 1e-6).
   EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
   EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
-  // Dissipated: mu F_n times the distance slid, 4.5e-4 m (the ramp's 5e-5
-  // and 0.04 s at 10 mm/s); the cross bends 3 um along x before it slides
-  // and F_n changes a little while it does: 2%.
-  EXPECT_NEAR(r.energies.friction / (mu * fn_end * 4.5e-4), 1.0, 0.02);
+  // Dissipated: mu F_n times the distance slid (4.5e-4 m); the cross bends
+  // 3 um along x before it slides and F_n changes a little while it does: 2%.
+  EXPECT_NEAR(r.energies.friction / (mu * fn_end * slid), 1.0, 0.02);
   EXPECT_GT(closest, 2 * r0 * (1 - 1e-6));
   // 1%, as the other contact tests: the balance's second-order error
   // (measured 0.03-0.05%).
