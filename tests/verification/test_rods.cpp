@@ -70,6 +70,41 @@ TEST(Rods, CantileverTipLoadMatchesEulerBernoulli) {
   EXPECT_LT(std::abs(r.energies.error), 1e-3);
 }
 
+// A stubby cantilever (L / r = 5, 20 cells): the same tip displacement,
+// now over 2T = 20 ms (its first mode, ~ 1.5e4 rad/s, rings at
+// 4 / (omega T)^2 ~ 2e-4). Shear adds P L / (k_s G A) to Euler-Bernoulli's
+// P L^3 / (3 E I): 8% here, with the section's k_s = 0.9 (rod.cpp). The
+// reaction against Timoshenko's P = delta / (L^3 / (3 E I) + L / (k_s G A))
+// within 1% (the one-point bending error 1 / (4 n^2) = 6e-4 of the
+// bending part; the vibration, 2e-4), and visibly off Euler-Bernoulli's.
+TEST(Rods, StubbyCantileverMatchesTimoshenko) {
+  std::string scene = kCantilever;
+  const std::string table = "[[0, 0, 0, 0], [0.1, 0, 0.002, 0], [0.2, 0, 0, 0]]";
+  scene.replace(scene.find(table), table.size(), "[[0, 0, 0, 0], [0.01, 0, 0.002, 0], [0.02, 0, 0, 0]]");
+  Vec3 reaction = Vec3::Zero(), tip = Vec3::Zero();
+  const RunResult r = test::run_scene(
+      "rod_stubby_cantilever", scene,
+      {"end_time=0.021", "bodies.0.mesh.length=0.1"}, [&](const Simulation& s) {
+        const Model& m = s.model();
+        const int i = m.bodies[0].first_node + m.bodies[0].node_count - 1;
+        reaction = m.state.f_ext_old[i];
+        tip = m.state.x[i] - m.info.X[i];
+      });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  const double r0 = 0.02, L = 0.1, A = std::numbers::pi * r0 * r0;
+  const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4, G = kE / (2 * (1 + kNu));
+  const double delta = 0.002 * 0.01;
+  EXPECT_NEAR(tip.y(), delta, 1e-9 * delta + 1e-12);
+  const double P_eb = 3 * EI * delta / (L * L * L);
+  const double P = delta / (L * L * L / (3 * EI) + L / (0.9 * G * A));
+  std::printf(
+      "stubby cantilever: reaction %.6g N, Timoshenko %.6g N (ratio %.5f), Euler-Bernoulli %.6g N "
+      "(ratio %.5f)\n",
+      reaction.y(), P, reaction.y() / P, P_eb, reaction.y() / P_eb);
+  EXPECT_NEAR(reaction.y() / P, 1.0, 0.01);
+  EXPECT_LT(reaction.y() / P_eb, 0.95);  // shear matters here: the test can tell the two apart
+}
+
 // `impact check` names the rod element that sets the step (the rods'
 // step used to be reported as "no element limits it").
 TEST(Rods, CheckNamesTheRodElementThatSetsTheStep) {
@@ -158,6 +193,104 @@ TEST(Rods, AxialWaveSpeed) {
   std::printf("axial wave: c %.6g m/s, sqrt(E/rho) %.6g m/s (%zu flips)\n", c, std::sqrt(kE / kRho),
               flips.size());
   EXPECT_NEAR(c / std::sqrt(kE / kRho), 1.0, 0.01);
+}
+
+// Torsion waves: the same bar clamped at x = 0 (rotations too), its
+// sections spinning at 1 rad/s about the axis, its nodes at rest (the spin
+// axis is the centreline). The clamp stops the spin; the end's spin flips
+// sign at L/c, 3L/c, ... with c = sqrt(G J / (rho I_p)) = sqrt(G / rho) for
+// the circle (J = I_p = pi r^4 / 2). Discretisation as the axial case.
+TEST(Rods, TorsionalWaveSpeed) {
+  std::vector<double> flips;
+  double last_t = 0, last_w = 1;
+  std::string scene = kBar;
+  const std::string v = "initial_velocity: [1.0, 0, 0]", fix = "fix: [x, y, z]";
+  scene.replace(scene.find(v), v.size(), "initial_angular_velocity: [1.0, 0, 0]");
+  scene.replace(scene.find(fix), fix.size(), "fix: [x, y, z, rx, ry, rz]");
+  scene.replace(scene.find("end_time: 1.4e-3"), 16, "end_time: 2.4e-3");
+  const RunResult r = test::run_scene("rod_torsion", scene, {}, [&](const Simulation& s) {
+    const RodNodes& rn = s.model().rod_nodes;
+    const double w = rn.omega[rn.size() - 1].x(), t = s.times().t;
+    if ((w < 0) != (last_w < 0)) flips.push_back(last_t + (t - last_t) * last_w / (last_w - w));
+    last_t = t;
+    last_w = w;
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  ASSERT_GE(flips.size(), 4u);
+  const double G = kE / (2 * (1 + kNu));
+  const double c = 6.0 * 1.0 / (flips[3] - flips[0]);
+  std::printf("torsion wave: c %.6g m/s, sqrt(G/rho) %.6g m/s (%zu flips)\n", c,
+              std::sqrt(G / kRho), flips.size());
+  EXPECT_NEAR(c / std::sqrt(G / kRho), 1.0, 0.01);
+}
+
+// Bending waves: a pinned-pinned beam (positions held at both ends, the
+// end along x free to slide, rotations free) set moving sideways at a
+// uniform 1 cm/s. Its modes are sin(n pi x / L), so the first one's period
+// measures the flexural dispersion relation omega = k^2 sqrt(E I / (rho A))
+// at k = pi / L (Euler-Bernoulli). Two lengths, so two wavenumbers a factor
+// 4 apart: omega grows 16-fold. Rotary inertia and shear lower omega by
+// (k r)^2 (1 + E / (k_s G)) / 8 (Timoshenko 1921): 1.2e-4 at L = 1 and 1.9e-3
+// at L = 0.25 (r = 5 mm, k_s = 0.9); 40 elements, (k h)^2 / 12 ~ 5e-4. The
+// uniform start also excites modes 3, 5, ... at 1/27, 1/125 of mode 1's
+// amplitude, at frequencies 9, 25 times as high: the midpoint's zero
+// crossings sit at the half periods of mode 1 where omega_n = n^2 omega_1,
+// which the discrete beam keeps to its (k h)^2: tolerance 1%.
+const char* kPinnedBeam = R"(
+end_time: 0.11
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.005}
+    mesh: {generate: rod, length: 1.0, cells: 40, axis: x}
+    initial_velocity: [0, 0.01, 0]
+boundary_conditions:
+  - nodes: {body: rod, group: start}
+    fix: [x, y, z]
+  - nodes: {body: rod, group: end}
+    fix: [y, z]
+output: {frames: 0}
+)";
+
+// The first-mode angular frequency of the pinned beam of length L, from
+// the midpoint's zero crossings (the first and third: one period).
+double pinned_beam_frequency(double L) {
+  std::vector<double> crossings;
+  double last_t = 0, last_u = 0;
+  const std::string len = std::to_string(L);
+  const RunResult r = test::run_scene(
+      "rod_pinned_beam", kPinnedBeam,
+      {"bodies.0.mesh.length=" + len, "end_time=" + std::to_string(0.11 * L * L)},
+      [&](const Simulation& s) {
+        const Model& m = s.model();
+        const int mid = m.bodies[0].first_node + 20;
+        const double u = m.state.x[mid].y() - m.info.X[mid].y(), t = s.times().t;
+        if (last_u != 0 && u != 0 && (u < 0) != (last_u < 0))
+          crossings.push_back(last_t + (t - last_t) * last_u / (last_u - u));
+        last_t = t;
+        last_u = u;
+      });
+  EXPECT_EQ(r.status, "completed") << r.diagnostic;
+  EXPECT_GE(crossings.size(), 3u);
+  if (crossings.size() < 3) return 0;
+  return 2 * std::numbers::pi / (crossings[2] - crossings[0]);
+}
+
+TEST(Rods, BendingWavesFollowTheFlexuralDispersion) {
+  const double r0 = 0.005, A = std::numbers::pi * r0 * r0;
+  const double I = std::numbers::pi * std::pow(r0, 4) / 4;
+  for (const double L : {1.0, 0.25}) {
+    const double k = std::numbers::pi / L;
+    const double expected = k * k * std::sqrt(kE * I / (kRho * A));
+    const double omega = pinned_beam_frequency(L);
+    std::printf("bending wave, L %.3g m: omega %.6g rad/s, k^2 sqrt(EI / rho A) %.6g, ratio %.5f\n",
+                L, omega, expected, omega / expected);
+    EXPECT_NEAR(omega / expected, 1.0, 0.01) << "L = " << L;
+  }
 }
 
 // A free rod tumbling about an oblique axis (spin about its own axis and
@@ -287,13 +420,10 @@ TEST(Rods, EndMomentRollsTheRodIntoAnArc) {
 // velocity-level solve keeps g^{n+1} >= 0 exactly on a plane: 1e-12 of r
 // is rounding). The rod lands node after node and flexes off again. Each
 // node's landing is plastic (a line has no compliance across: Moreau's
-// law, e = 0) and, in the step it stops, the kinetic energy at t^n (of the
-// mean velocity v / 2) and the trapezoidal contact work (m v^2 / 2 already)
-// disagree by a quarter of that node's energy, settled the next step: with
-// about one node landing per step, the balance stays within 2% (measured:
-// 1.4% at the worst step). A flat drop lands every node in one step: that
-// quarter of the whole energy trips the 10% stop (exit 3, a false alarm:
-// issue 14's note).
+// law, e = 0). The balance, with the product-form kinetic energy
+// (account_energy.cpp), within 2% (measured: 0.39% at the worst step; the
+// interpolated v^n of before showed 1.4%); the flat drop below lands every
+// node at once.
 std::string drop_scene(double slope = 0.004) {
   std::string points;
   for (int k = 0; k <= 25; ++k)
@@ -347,9 +477,6 @@ TEST(Rods, DroppedOnAPlaneItsCentrelineStaysARadiusAway) {
   EXPECT_LT(worst_error, 0.02);
 }
 
-// The same tumbling rod, held at one end's rotations and positions and
-// driven at the other (a helix this time, for the curved reference): 1 and
-// 2 threads give the same bits.
 // The same rod dropped flat: every node lands in the same step, which
 // stops the whole rod at once. The kinetic energy of the interpolated v^n
 // counted m |dv|^2 / 8 of that impulse twice over (19% of the energy in
@@ -599,6 +726,8 @@ TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
   EXPECT_LT(r.energies.max_abs_error, 0.02);
 }
 
+// A helical spring held at one end (positions and rotations) and driven at
+// the other, for the curved reference: 1 and 2 threads give the same bits.
 const char* kHelix = R"(
 end_time: 1.0e-3
 materials:
