@@ -106,12 +106,14 @@ TEST(Rods, StubbyCantileverMatchesTimoshenko) {
 }
 
 // `impact check` names the rod element that sets the step (the rods'
-// step used to be reported as "no element limits it").
+// step used to be reported as "no element limits it"), and the body line
+// counts its rod elements (it said "deformable, 0 , 21 nodes").
 TEST(Rods, CheckNamesTheRodElementThatSetsTheStep) {
   const std::string scene = test::write_temp_scene("rod_check", kCantilever);
   std::ostringstream o, e;
   ASSERT_EQ(cli_main({"check", scene}, o, e), 0) << e.str();
   EXPECT_NE(o.str().find("s (rod element "), std::string::npos) << o.str();
+  EXPECT_NE(o.str().find("rod: deformable, 20 rod, 21 nodes"), std::string::npos) << o.str();
   EXPECT_NE(o.str().find(" of body 'rod'"), std::string::npos) << o.str();
   EXPECT_EQ(o.str().find("no element limits it"), std::string::npos) << o.str();
 }
