@@ -728,6 +728,45 @@ TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
   EXPECT_LT(r.energies.max_abs_error, 0.02);
 }
 
+// A plectoneme (demos/rods/plectoneme.yaml, its own CI size: 40 cells): a
+// soft arch clamped at both ends, the end turned about the line of the
+// ends at 1 turn/s. It writhes into a loop that closes on itself at about
+// 1.1 turns and winds on, with friction 0.3. Run to 1.6 turns: half a turn
+// of winding in self-contact. The centrelines never come nearer than 2r
+// less 1e-3 of 2r (the hairpin's bound and its reason: the closest points
+// move as the segments turn within a step); friction takes energy out and
+// the balance holds within the issue's 2%.
+TEST(Rods, PlectonemeWindsWithoutSelfPenetration) {
+  const double r0 = 0.001;
+  double closest = 1e9, first = -1, moment_at_first = 0;
+  const SceneDef def = load_scene(std::string(IMPACT_SOURCE_DIR) + "/demos/rods/plectoneme.yaml",
+                                  {"end_time=1.6", "output.frames=0"});
+  Simulation sim(build_model(def), RunOptions{"", true, false, 1});
+  sim.on_step = [&](const Simulation& s) {
+    const Model& m = s.model();
+    closest = std::min(closest, closest_self(m, r0));
+    if (first < 0 && m.contacts[0].active > 0) {
+      first = s.times().t;
+      moment_at_first = m.rod_nodes.m_ext_old[m.rod_nodes.size() - 1].z();
+    }
+  };
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  const double G = 1e7 / (2 * 1.3), GJ = G * std::numbers::pi * std::pow(r0, 4) / 2;
+  std::printf(
+      "plectoneme: first self-contact at %.4g turns, end moment then %.4g N m (GJ 2 pi / L %.4g); "
+      "closest centrelines %.9g mm (2r %g); friction %.4g J, contact work %.4g J, internal %.4g "
+      "J; max |energy error| %.2g; %ld steps, %ld with the contact sweeps unconverged\n",
+      first, moment_at_first, GJ * 2 * std::numbers::pi / 0.1, closest * 1e3, 2 * r0 * 1e3,
+      r.energies.friction, r.energies.contact_work, r.energies.internal, r.energies.max_abs_error,
+      r.steps, r.contact_unconverged_steps);
+  EXPECT_GT(first, 0.5);  // it writhes before it touches: the loop needs a turn or so
+  EXPECT_LT(first, 1.5);
+  EXPECT_GT(closest, 2 * r0 * (1 - 1e-3));
+  EXPECT_GT(r.energies.friction, 0.0);
+  EXPECT_LT(r.energies.max_abs_error, 0.02);
+}
+
 // A helical spring held at one end (positions and rotations) and driven at
 // the other, for the curved reference: 1 and 2 threads give the same bits.
 const char* kHelix = R"(
