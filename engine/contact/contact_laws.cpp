@@ -1,5 +1,6 @@
 #include "contact/contact_laws.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -104,6 +105,96 @@ BipotentialResult bipotential_iteration(const Vec3& q, const Vec3& n, const Mat3
   out.iterations = options.max_iterations;
   out.rho = rho;
   return out;
+}
+
+bool bipotential_cases(const Vec3& q, const Vec3& n, const Mat3& W, double mu, Vec3& r) {
+  const double qn = q.dot(n);
+  if (qn >= 0) {
+    r = Vec3::Zero();
+    return true;
+  }
+  const Eigen::LDLT<Mat3> ldlt(W);
+  const Vec3 stick = -ldlt.solve(q);
+  const double sn = stick.dot(n);
+  const Vec3 st = stick - sn * n;
+  if (sn >= 0 && st.norm() <= mu * sn) {
+    r = stick;
+    return true;
+  }
+  if (mu == 0) {
+    const double d = n.dot(W * n);
+    if (!(d > 0)) return false;
+    r = (-qn / d) * n;
+    return true;
+  }
+  // The angle from the stick trial's tangential direction (or any tangent).
+  const Vec3 e1 = st.squaredNorm() > 0 ? Vec3(st.normalized()) : Vec3(n.unitOrthogonal());
+  const Vec3 e2 = n.cross(e1);
+  struct Eval {
+    bool ok;
+    double rn, f, g;
+  };
+  auto eval = [&](double th) {
+    const Vec3 t = std::cos(th) * e1 + std::sin(th) * e2;
+    const Vec3 a = W * (n + mu * t);
+    const double na = n.dot(a);
+    if (!(na > 0)) return Eval{false, 0, 0, 0};
+    const double rn = -qn / na;
+    const Vec3 u = q + rn * a;
+    const Vec3 ut = u - u.dot(n) * n;
+    return Eval{true, rn, ut.dot(n.cross(t)), ut.dot(t)};
+  };
+  // Brackets [a, b] of f's sign changes where u_t opposes t, nearest the
+  // trial direction first: steps of pi / 16 out to either side.
+  constexpr int kSteps = 16;
+  constexpr double kStep = 3.14159265358979323846 / kSteps;
+  const Eval e0 = eval(0);
+  Eval prev_lo = e0, prev_hi = e0;
+  for (int k = 1; k <= kSteps; ++k) {
+    for (int side : {1, -1}) {
+      const double th1 = side * k * kStep, th0 = side * (k - 1) * kStep;
+      Eval& prev = side > 0 ? prev_hi : prev_lo;
+      const Eval e1v = eval(th1);
+      const bool bracket = prev.ok && e1v.ok && (prev.f <= 0) != (e1v.f <= 0) &&
+                           (prev.g < 0 || e1v.g < 0);
+      if (bracket) {
+        // Illinois (regula falsi whose kept end's value is halved when it
+        // is kept twice): superlinear, and [a, b] always brackets the root.
+        double a = th0, b = th1, fa = prev.f, fb = e1v.f;
+        int side = 0;
+        for (int it = 0; it < 100 && std::abs(b - a) > 1e-15 && fa != fb; ++it) {
+          const double c = (a * fb - b * fa) / (fb - fa);
+          const Eval ec = eval(c);
+          if (!ec.ok) break;
+          if (ec.f == 0) {
+            a = b = c;
+            fa = fb = 0;
+            break;
+          }
+          if ((ec.f < 0) == (fb < 0)) {
+            b = c;
+            fb = ec.f;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+          } else {
+            a = c;
+            fa = ec.f;
+            if (side == 1) fb *= 0.5;
+            side = 1;
+          }
+        }
+        const double th = std::abs(fb) <= std::abs(fa) ? b : a;
+        const Eval e = eval(th);
+        if (e.ok && e.g < 0 && e.rn >= 0) {
+          const Vec3 t = std::cos(th) * e1 + std::sin(th) * e2;
+          r = e.rn * (n + mu * t);
+          return true;
+        }
+      }
+      prev = e1v;
+    }
+  }
+  return false;
 }
 
 Mat3 cross_matrix(const Vec3& a) {

@@ -76,6 +76,22 @@ struct BipotentialResult {
 BipotentialResult bipotential_iteration(const Vec3& q, const Vec3& n, const Mat3& W, double mu,
                                         const Vec3& r0, const BipotentialOptions& options = {});
 
+// The same fixed point with anisotropic W found by its cases instead of by
+// the iteration (its result agrees with a converged bipotential_iteration
+// to rounding; tests/engine/contact): r lies in K_mu and
+// u^ = u + mu |u_t| n in the dual cone with r . u^ = 0, i.e.
+// - separation, r = 0: q_n >= 0;
+// - stick, u = 0: r = -W^-1 q inside K_mu;
+// - slip, r = r_n (n + mu t) on the cone, |t| = 1: u_n = 0 gives
+//   r_n = -q_n / (n . W (n + mu t)), and u_t = -lambda t, lambda >= 0, one
+//   equation in the angle of t, f = u_t . (n x t) = 0 with u_t . t < 0,
+//   bracketed from the stick trial's direction outwards (steps of pi / 16)
+//   and refined by the Illinois method to the last bits of the angle.
+// Returns false when no case holds (a slip root not bracketed: W far from
+// isotropic with mu large, where the law can have several solutions); the
+// caller then runs the iteration.
+bool bipotential_cases(const Vec3& q, const Vec3& n, const Mat3& W, double mu, Vec3& r);
+
 // [a]x, the matrix of a x (.): [a]x b = a x b.
 Mat3 cross_matrix(const Vec3& a);
 

@@ -156,7 +156,8 @@ void solve_surface_contacts(Model& m, const StepTimes& st, const std::vector<Con
 // against the velocities the others leave. With W = (1/m_s + sum N_i^2 /
 // m_i) I isotropic, the local fixed point of the bi-potential iteration is
 // the radial return with mass 1 / W (DESIGN.md); a contact on a free rigid
-// body (W anisotropic) runs the iteration (bipotential_iteration).
+// body or a rod section (W anisotropic) is solved by the law's cases
+// (bipotential_cases), or by the iteration where they find no root.
 void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<ContactPoint>& cps,
                             ContactWorkspace& ws, ContactStats& stats) {
   auto& s = m.state;
@@ -426,10 +427,14 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
     bool ok = true;
     Vec3 rn;
     if (anisotropic[k]) {
-      const BipotentialResult b =
-          bipotential_iteration(q, cp.normal, W_rigid[k], m.contacts[cp.pair].mu, r[k]);
-      rn = b.r;
-      ok = b.converged;
+      // The law's cases first (exact, ten times cheaper: contact_laws.hpp),
+      // the iteration where they find no root.
+      const double mu = m.contacts[cp.pair].mu;
+      if (!bipotential_cases(q, cp.normal, W_rigid[k], mu, rn)) {
+        const BipotentialResult b = bipotential_iteration(q, cp.normal, W_rigid[k], mu, r[k]);
+        rn = b.r;
+        ok = b.converged;
+      }
     } else {
       rn = local_impulse(q, cp.normal, 1.0 / W[k], m.contacts[cp.pair]);
     }

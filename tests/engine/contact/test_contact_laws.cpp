@@ -3,7 +3,8 @@
 // The local contact laws of engine/contact/contact_laws.hpp on their own:
 // the projection on the Coulomb cone, the exact radial return of an
 // isolated contact with isotropic W, the bi-potential iteration (adaptive
-// rho) with isotropic, lever-arm and badly conditioned W, orthotropic
+// rho) with isotropic, lever-arm and badly conditioned W, the same law
+// by its cases (bipotential_cases) against the iteration, orthotropic
 // friction, and the lever-arm flexibility of a rigid body.
 //
 // Every result is checked three ways where it applies: against its closed
@@ -516,6 +517,103 @@ TEST(BipotentialIteration, SticksWithIllConditionedWAtFixedRho) {
   }
   std::cout << "[ iterations ] condition 100, sticking, fixed rho: at most " << worst
             << ", |r - r*| at most " << worst_error << " |r*|\n";
+}
+
+// ------------------------------------------------- the law by its cases
+
+// bipotential_cases on the lever-arm cases of LeverArmClosedForms: the
+// constructed stick, slip and separating solutions r* within 1e-14 P (no
+// iteration's stop: the stick case is one 3x3 solve, the slip root is
+// refined to the last bits of its angle, so the error is round-off of
+// terms of size P, times the condition 3.5: measured 4e-16), and the
+// Coulomb conditions to 1e-13.
+TEST(BipotentialCases, LeverArmClosedForms) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double M = 2.0, R = 0.01;
+  const Mat3 inv_inertia = Mat3::Identity() / (0.4 * M * R * R);
+  double worst_value = 0;
+  for (int c = 0; c < 300; ++c) {
+    const Vec3 n = random_unit(rng), t = random_tangent(rng, n);
+    Mat3 W = Mat3::Zero();
+    add_rigid_body_flexibility(W, 1.0, -R * n, M, inv_inertia);
+    const double mu = c % 4 == 0 ? 0.0 : c % 4 == 1 ? 0.1 : c % 4 == 2 ? 0.5 : 1.0;
+    const double rn = 0.5 + unit(rng);
+    Vec3 r_star, q;
+    const int kind = c % 3;  // 0 stick, 1 slip, 2 separating
+    if (kind == 0) {
+      r_star = rn * n + 0.6 * mu * rn * t;
+      q = -W * r_star;
+    } else if (kind == 1) {
+      r_star = rn * n - mu * rn * t;
+      q = (0.1 + unit(rng)) * t / M - W * r_star;
+    } else {
+      r_star = Vec3::Zero();
+      q = unit(rng) * n / M + random_tangent(rng, n) / M;
+    }
+    if (mu == 0 && kind != 2) r_star = std::max(0.0, -q.dot(n) / n.dot(W * n)) * n;
+    Vec3 r;
+    ASSERT_TRUE(bipotential_cases(q, n, W, mu, r)) << "case " << c;
+    const double P = scales(q, W).P;
+    EXPECT_LE((r - r_star).norm(), 1e-14 * P) << "case " << c << " kind " << kind << " mu " << mu;
+    worst_value = std::max(worst_value, (r - r_star).norm() / P);
+    expect_coulomb(coulomb_errors(q, n, W, mu, r, 1 / W.norm()), 1e-13, "cases, lever arm");
+  }
+  std::cout << "[ cases ] lever-arm W: |r - r*| at most " << worst_value << " P\n";
+}
+
+// Random W = A A^T + 0.3 1 (conditions up to ~40) and a rod section's W
+// (two nodes, each with its lever arm r n: condition ~ 5), mu from 0 to 1,
+// q at random: where the cases find the solution it is a Coulomb solution
+// to 1e-13 (the residuals' round-off, times the condition: measured
+// 2.9e-15) and agrees
+// with a converged iteration to 1e-10 P (the iteration's own stop, 1e-13
+// P per step, leaves up to ~1e-11 after its slow last contractions:
+// measured 1.0e-11). The cases miss a few slip roots of badly conditioned
+// W with large mu (two roots within one pi / 16 bracket: the iteration
+// takes them); at most 0.1% of the draws (measured 8 of 20,000; they
+// were of conditions 26 to 37 and mu >= 0.5 in a first sample).
+TEST(BipotentialCases, AgreeWithTheIteration) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  int misses = 0, compared = 0;
+  double worst = 0, worst_coulomb = 0;
+  const int draws = 20000;
+  for (int c = 0; c < draws; ++c) {
+    const Vec3 n = random_unit(rng);
+    Mat3 W;
+    if (c % 3 == 0) {
+      const Vec3 axis = random_unit(rng);  // the rod's tangent
+      const Mat3 inv_inertia = 4 * Mat3::Identity() - 2 * axis * axis.transpose();
+      W = 2 * Mat3::Identity() - cross_matrix(-n) * inv_inertia * cross_matrix(-n) -
+          cross_matrix(n) * inv_inertia * cross_matrix(n);
+    } else {
+      Mat3 A;
+      for (int i = 0; i < 9; ++i) A(i) = g(rng);
+      W = A * A.transpose() + 0.3 * Mat3::Identity();
+    }
+    const double mu = 0.25 * (c % 5);
+    const Vec3 q(g(rng), g(rng), g(rng));
+    Vec3 r;
+    if (!bipotential_cases(q, n, W, mu, r)) {
+      ++misses;
+      continue;
+    }
+    worst_coulomb = std::max(worst_coulomb,
+                             expect_coulomb(coulomb_errors(q, n, W, mu, r, 1 / W.norm()), 1e-13,
+                                            "cases, random W"));
+    const BipotentialResult b = bipotential_iteration(q, n, W, mu, Vec3::Zero());
+    if (!b.converged) continue;
+    ++compared;
+    const double d = (r - b.r).norm() / scales(q, W).P;
+    EXPECT_LE(d, 1e-10) << "draw " << c << " mu " << mu;
+    worst = std::max(worst, d);
+  }
+  std::cout << "[ cases ] random W: " << misses << " of " << draws
+            << " without a root (the iteration then runs); against " << compared
+            << " converged iterations |r - r_it| at most " << worst
+            << " P; Coulomb conditions at most " << worst_coulomb << "\n";
+  EXPECT_LE(misses, draws / 1000);
 }
 
 // ------------------------------------------------------ orthotropic friction
