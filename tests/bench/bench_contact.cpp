@@ -2,7 +2,8 @@
 // contact per step against the element loop, detection and solve apart, on
 // the default demo's cylinder impact (analytic plane) and on a block sliding
 // on a block with about 10k contact nodes (FCL candidates, two-pass,
-// Gauss-Seidel), 1 and 2 threads. Run:
+// Gauss-Seidel), 1 and 2 threads; rod self-contact (the plectoneme demo);
+// and the local law with anisotropic W alone (see local_law). Run:
 //   ./build/release/tests/bench/bench_contact
 //   ./build/release/tests/bench/bench_contact --benchmark_filter=block --benchmark_repetitions=3
 //
@@ -30,9 +31,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "contact/contact_laws.hpp"
 #include "model/parallel_region.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -133,6 +137,65 @@ void contact_steps(benchmark::State& state, const std::string& scene, int warm) 
   state.SetLabel(label);
 }
 
+// The local law with anisotropic W alone: the same 1000 contacts solved by
+// bipotential_iteration (from r = 0, as a first sweep) and by
+// bipotential_cases. Half are a rod section's W (two rod nodes of unit
+// mass and radius, each turned by the tangential impulse at its lever arm:
+// condition ~ 5), half a rigid ball's (contact_laws.hpp's lever arm,
+// condition 3.5); mu 0.1 to 0.5; q at random, closing (q_n < 0) in 3 of 4.
+// Column s_per_solve: the time of one local solve.
+struct LocalCase {
+  Vec3 q, n;
+  Mat3 W;
+  double mu;
+};
+
+const std::vector<LocalCase>& local_cases() {
+  static const std::vector<LocalCase> cases = [] {
+    std::mt19937 rng(11);
+    std::normal_distribution<double> g;
+    auto unit = [&] { return Vec3(g(rng), g(rng), g(rng)).normalized(); };
+    std::vector<LocalCase> out;
+    for (int k = 0; k < 1000; ++k) {
+      LocalCase c;
+      c.n = unit();
+      if (k % 2 == 0) {
+        const Vec3 axis = unit();
+        const Mat3 inv_inertia = 4 * Mat3::Identity() - 2 * axis * axis.transpose();
+        c.W = 2 * Mat3::Identity() - cross_matrix(-c.n) * inv_inertia * cross_matrix(-c.n) -
+              cross_matrix(c.n) * inv_inertia * cross_matrix(c.n);
+      } else {
+        c.W = Mat3::Zero();
+        add_rigid_body_flexibility(c.W, 1.0, -c.n, 1.0, Mat3::Identity() / 0.4);
+      }
+      c.mu = 0.1 * (1 + k % 5);
+      c.q = Vec3(g(rng), g(rng), g(rng));
+      if (k % 4 != 0 && c.q.dot(c.n) > 0) c.q -= 2 * c.q.dot(c.n) * c.n;
+      out.push_back(c);
+    }
+    return out;
+  }();
+  return cases;
+}
+
+void local_law(benchmark::State& state, bool by_cases) {
+  const std::vector<LocalCase>& cases = local_cases();
+  for (auto _ : state)
+    for (const LocalCase& c : cases) {
+      Vec3 r = Vec3::Zero();
+      if (by_cases) {
+        if (!bipotential_cases(c.q, c.n, c.W, c.mu, r))
+          r = bipotential_iteration(c.q, c.n, c.W, c.mu, Vec3::Zero()).r;
+      } else {
+        r = bipotential_iteration(c.q, c.n, c.W, c.mu, Vec3::Zero()).r;
+      }
+      benchmark::DoNotOptimize(r);
+    }
+  state.counters["s_per_solve"] = benchmark::Counter(
+      static_cast<double>(cases.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,6 +215,20 @@ int main(int argc, char** argv) {
       ->Iterations(kTimedSteps)
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
+#ifdef IMPACT_SOURCE_DIR
+  // Rod self-contact (demos/rods/plectoneme.yaml): the twisted arch has
+  // touched itself at 1.13 s (86k steps); timed from 1.3 s, 2000 steps.
+  benchmark::RegisterBenchmark("plectoneme", contact_steps,
+                               std::string(IMPACT_SOURCE_DIR) + "/demos/rods/plectoneme.yaml",
+                               100000)
+      ->ArgName("threads")
+      ->DenseRange(1, 1)
+      ->Iterations(2000)
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
+#endif
+  benchmark::RegisterBenchmark("local-law/iteration", local_law, false)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("local-law/cases", local_law, true)->Unit(benchmark::kMicrosecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
