@@ -11,13 +11,14 @@ turned about z at 1 turn/s for 4 s. The arch writhes out of its plane,
 closes into a loop that touches itself (the first self-contact, about 1.1
 turns) and winds into a plectoneme, with friction 0.3.
 
-trefoil.yaml: an open trefoil (overhand) knot of the same rod, r 1 mm: the
-trefoil curve (sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t) scaled by s, cut
-open at its outer lobe at t = pi (t from pi + 0.2 to 3 pi - 0.2: the ends 4 mm apart), with straight tails
-that leave the cut outwards and away from each other. The strands of the
-scaled curve are at least 1.21 s apart (3 mm at s = 2.5 mm, against 2r =
-2 mm). The tails' ends are pulled outwards along the tails at 2 cm/s each: the
-knot slides along the rod and tightens, with friction 0.3.
+trefoil.yaml: an open trefoil (overhand) knot of the same rod, 80 cells,
+0.121 m: the trefoil curve (sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t)
+scaled by s = 2.5 mm, cut open at its outer lobe (t from pi + 0.2 to
+3 pi - 0.2: the ends 4 mm apart), with 25 mm straight tails that leave the
+cut outwards (-y), each leaning 27 degrees to its own side. The strands of
+the scaled curve are at least 1.21 s apart (3 mm, against 2r = 2 mm). The
+tails' ends are pulled apart along the curve's direction at the cut,
++-p'(pi), at 2 cm/s each for 2 s: the knot tightens, with friction 0.3.
 """
 import math
 import os

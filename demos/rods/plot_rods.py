@@ -1,16 +1,19 @@
 #!/usr/bin/python3
 """Charts of a rod demo (plectoneme.yaml, trefoil.yaml).
 
-Usage: /usr/bin/python3 demos/rods/plot_rods.py OUT PNG BODY [NPANELS]
+Usage: /usr/bin/python3 demos/rods/plot_rods.py OUT PNG BODY NPANELS [TURNS_PER_S | zoom=HALF]
 
-Draws the rod BODY's centreline (from OUT/BODY.pvd's frames, the points
-of the VTK_LINE cells) in 3D at NPANELS (default 4) frames spread evenly
-over the run, each segment as a thick line coloured by its distance along
-the rod, and a last panel with the end's twisting moment BODY.end.mz and
-the self-contact's normal force (BODY~BODY.fn) against the end's number of
-turns (from OUT/history.csv and the scene's angular_velocity, read from
-OUT/summary.json's time and the history's time column). Needs Debian's
-matplotlib and the vtk module (/usr/bin/python3).
+Draws the rod BODY's centreline (the points of the VTK_LINE cells of
+OUT/BODY.pvd's frames) in 3D at NPANELS frames spread evenly over the run,
+each segment a thick line coloured by its place along the rod (zoom=HALF:
+each panel a cube of half-width HALF m round the middle third of the
+rod's nodes, where a knot sits; else one cube round every frame), and a last
+panel from OUT/history.csv: with TURNS_PER_S (a twisted rod), the end's
+twisting moment BODY.end.mz and the self-contact's normal force
+(BODY~BODY.fn) against the end's turns (time x TURNS_PER_S); without it (a
+pulled rod), the pulling force |BODY.end.f| and the self-contact's normal
+force against time. Needs Debian's matplotlib and the vtk module
+(/usr/bin/python3).
 """
 import csv
 import os
@@ -52,11 +55,13 @@ def history(out):
 
 
 def main():
-    if len(sys.argv) < 4:
+    if len(sys.argv) < 5:
         sys.exit(__doc__)
     out, png, body = sys.argv[1], sys.argv[2], sys.argv[3]
-    n = int(sys.argv[4]) if len(sys.argv) > 4 else 4
-    turns_per_s = float(sys.argv[5]) if len(sys.argv) > 5 else None
+    n = int(sys.argv[4])
+    extra = sys.argv[5] if len(sys.argv) > 5 else ""
+    zoom = float(extra[5:]) if extra.startswith("zoom=") else None
+    turns_per_s = float(extra) if extra and zoom is None else None
     fr = frames(out, body)
     picks = [fr[round(k * (len(fr) - 1) / (n - 1))] for k in range(n)]
     fig = plt.figure(figsize=(3.2 * (n + 1), 3.6))
@@ -70,19 +75,29 @@ def main():
         for j, (a, b) in enumerate(conn):
             ax.plot(*zip(pts[a], pts[b]), color=cmap(j / max(1, len(conn) - 1)), lw=3,
                     solid_capstyle="round")
+        c, w = mid, half
+        if zoom:
+            k3 = len(pts) // 3
+            c, w = pts[k3:len(pts) - k3].mean(axis=0), zoom
         for d in range(3):
-            getattr(ax, "set_" + "xyz"[d] + "lim")(mid[d] - half, mid[d] + half)
+            getattr(ax, "set_" + "xyz"[d] + "lim")(c[d] - w, c[d] + w)
         ax.set_box_aspect((1, 1, 1))
         ax.set_title(f"t = {t:.3g} s", fontsize=9)
         ax.tick_params(labelsize=6)
     h = history(out)
     ax = fig.add_subplot(1, n + 1, n + 1)
-    x = h["time"] * turns_per_s if turns_per_s else h["time"]
-    ax.plot(x, h[body + ".end.mz"] * 1e3, label="end moment mz (mN m)")
     fn = body + "~" + body + ".fn"
+    if turns_per_s:
+        x = h["time"] * turns_per_s
+        ax.plot(x, h[body + ".end.mz"] * 1e3, label="end moment mz (mN m)")
+        ax.set_xlabel("end rotation (turns)")
+    else:
+        x = h["time"]
+        pull = np.sqrt(sum(h[body + ".end.f" + c] ** 2 for c in "xyz"))
+        ax.plot(x, pull, label="pulling force (N)")
+        ax.set_xlabel("time (s)")
     if fn in h:
-        ax.plot(x, h[fn], label="self-contact force (N)")
-    ax.set_xlabel("end rotation (turns)" if turns_per_s else "time (s)")
+        ax.plot(x, h[fn], label="self-contact normal force (N)")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     fig.tight_layout()
