@@ -92,10 +92,14 @@ RodContactSearch::RodSide RodContactSearch::side_of(const Model& m, int body) {
   // the rod, a closed rod's last one ending at the first node).
   std::vector<int> ending_at(static_cast<std::size_t>(side.nodes), -1);
   for (int e = 0; e < n; ++e) ending_at[side.segments[e][1]] = e;
+  std::vector<int> starting_at(static_cast<std::size_t>(side.nodes), -1);
+  for (int e = 0; e < n; ++e) starting_at[side.segments[e][0]] = e;
   side.previous.resize(n);
+  side.next.resize(n);
   side.arc.resize(n);
   for (int e = 0; e < n; ++e) {
     side.previous[e] = ending_at[side.segments[e][0]];
+    side.next[e] = starting_at[side.segments[e][1]];
     side.arc[e] = side.total;
     side.total += side.length[e];
   }
@@ -132,7 +136,10 @@ void RodContactSearch::candidates(PairSearch& p, const Model& m, const std::vect
   x1_.assign(x1.begin() + b.first_node, x1.begin() + b.first_node + b.nodes);
   p.tree.update(x0_, x1_);
   const RodSide& a = p.a;
-  const double margin = a.radius + b.radius;
+  // Twice the contact distance: a pair within it is a candidate, so that
+  // detect's end rule (a closer point on the next segment) finds the pair
+  // that holds the closer point.
+  const double margin = 2 * (a.radius + b.radius);
   for (int i = 0; i < static_cast<int>(a.segments.size()); ++i) {
     broadphase::Box q;
     if (p.self) {
@@ -169,14 +176,35 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
         x1[i] = x[i] + dt * v[i];
     const RodSide &a = p.a, &b = p.b;
     const double distance = a.radius + b.radius;
+    found_.clear();
     candidates(p, m, x1, [&](int i, int j) {
       const int a0 = a.first_node + a.segments[i][0], a1 = a.first_node + a.segments[i][1];
       const int b0 = b.first_node + b.segments[j][0], b1 = b.first_node + b.segments[j][1];
       const SegmentClosest c = closest_points(x[a0], x[a1], x[b0], x[b1]);
       // A closest point at a segment's start is its previous segment's end:
       // that pair reports it (or a closer point), once.
-      if ((c.s == 0 && a.previous[i] >= 0) || (c.t == 0 && b.previous[j] >= 0)) return;
+      if ((c.s == 0 && searched(p, a.previous[i], j)) || (c.t == 0 && searched(p, i, b.previous[j])))
+        return;
       const Vec3 pa = x[a0] + c.s * (x[a1] - x[a0]), pb = x[b0] + c.t * (x[b1] - x[b0]);
+      // A closest point at a segment's end is a closest point of the rods
+      // only if the distance grows into the next segment. Where it falls
+      // there (the end node less the other point, dotted with the next
+      // segment's direction, < 0), the distance being convex in (s, t)
+      // over the next pair's square, that pair's closest point is off its
+      // start edge and nearer: it reports the contact, and this one would
+      // be a second constraint on the same touch, nearly parallel to the
+      // first, which the Gauss-Seidel sweeps converge on slowly (impulses
+      // traded between the two). Only within twice the radii's sum, the
+      // candidates' margin: there the next pair is a candidate too (its
+      // closer points are within the margin of each other).
+      auto falls_into = [&](const RodSide& side, int next, int node, const Vec3& other) {
+        const Vec3 d = x[side.first_node + side.segments[next][1]] - x[node];
+        return (x[node] - other).dot(d) < 0;
+      };
+      if (c.distance < 2 * distance) {
+        if (c.t == 1 && searched(p, i, b.next[j]) && falls_into(b, b.next[j], b1, pa)) return;
+        if (c.s == 1 && searched(p, a.next[i], j) && falls_into(a, a.next[i], a1, pb)) return;
+      }
       Vec3 n = pa - pb;
       if (c.distance > 1e-12 * distance) {
         n /= c.distance;
@@ -210,8 +238,36 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
           cp.master_node[cp.masters] = nodes_b[k];
           cp.N[cp.masters++] = wb[k] / w;
         }
-      out.push_back(cp);
+      found_.push_back({cp, i, j, c.distance, pa, pb});
     });
+    // One touch, two contacts: where a rod bends at a node towards the
+    // other, both segments at the node can have a closest point near it
+    // (each inside its segment), on the same spot of the other rod. Two
+    // nearly parallel constraints on one touch make the Gauss-Seidel
+    // sweeps trade impulses between them without converging (seen in the
+    // plectoneme demo: 50 steps at the sweep budget). Contacts whose
+    // segments are the same or adjacent on each rod and whose closest
+    // points are within a quarter of a radius of each other on both rods
+    // are one touch: the nearer one (the first found, if equal) stays.
+    // Two touches on either side of a kink are farther apart than that
+    // and both stay (RodContactDetect tests in test_rods.cpp). Quadratic
+    // in the pair's contacts, which are few (a segment meets a handful).
+    auto adjacent = [](const RodSide& side, int e, int f) {
+      return e == f || side.next[e] == f || side.previous[e] == f;
+    };
+    const double near_a = 0.25 * a.radius, near_b = 0.25 * b.radius;
+    for (std::size_t k = 0; k < found_.size(); ++k) {
+      const Found& f = found_[k];
+      bool merged = false;
+      for (std::size_t l = 0; l < found_.size() && !merged; ++l) {
+        if (l == k) continue;
+        const Found& g = found_[l];
+        if (g.distance > f.distance || (g.distance == f.distance && l > k)) continue;
+        merged = adjacent(a, f.i, g.i) && adjacent(b, f.j, g.j) && (f.pa - g.pa).norm() < near_a &&
+                 (f.pb - g.pb).norm() < near_b;
+      }
+      if (!merged) out.push_back(f.cp);
+    }
   }
 }
 

@@ -62,6 +62,7 @@ class RodContactSearch {
     double radius = 0;
     std::vector<std::array<int, 2>> segments;  // body-local node ids
     std::vector<int> previous;                 // the segment before each (-1 at an open start)
+    std::vector<int> next;                     // the segment after each (-1 at an open end)
     std::vector<double> arc, length;           // reference arc length at its start, its length
     double total = 0;
     bool closed = false;
@@ -78,10 +79,22 @@ class RodContactSearch {
   template <class F>
   void candidates(PairSearch& p, const Model& m, const std::vector<Vec3>& x1, const F& f);
   static bool neighbours(const PairSearch& p, int i, int j);
+  // Whether detect visits segments i of A and j of B (-1: no segment).
+  static bool searched(const PairSearch& p, int i, int j) {
+    return i >= 0 && j >= 0 && !(p.self && (i == j || neighbours(p, i, j)));
+  }
   std::vector<PairSearch> pairs_;
   std::vector<Vec3> x0_, x1_;     // scratch: one rod's positions at both ends of the step
   std::vector<Vec3> x1_scratch_;  // scratch: x^n + dt v* of the model's nodes
   std::vector<int> stack_, hits_;
+  // detect's contacts of one pair before the same touches are merged.
+  struct Found {
+    ContactPoint cp;
+    int i, j;         // the segments of A and B
+    double distance;  // of the centrelines
+    Vec3 pa, pb;      // the closest points
+  };
+  std::vector<Found> found_;
 };
 
 }  // namespace impact

@@ -728,6 +728,103 @@ TEST(Rods, HairpinLegsMeetWithoutSelfPenetration) {
   EXPECT_LT(r.energies.max_abs_error, 0.02);
 }
 
+// Which contacts detect reports for two rods of radius 1 mm whose
+// centrelines come 2r + 1 um apart, rod A moving onto rod B at 1 m/s (so
+// that the 1 ms step's predicted gap closes): the given centreline
+// points of each, all at rest but A.
+struct Detected {
+  std::vector<ContactPoint> contacts;
+  int b_first = 0;  // B's first node
+  // The nodes of B that contact k acts on (its masters after A's other node).
+  std::vector<int> b_nodes(std::size_t k) const {
+    std::vector<int> nodes;
+    const ContactPoint& cp = contacts[k];
+    for (int i = cp.same_side; i < cp.masters; ++i) nodes.push_back(cp.master_node[i] - b_first);
+    return nodes;
+  }
+};
+
+// A YAML list of points.
+std::string point_list(const std::vector<Vec3>& points) {
+  std::ostringstream o;
+  o.precision(17);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    o << (k ? ", [" : "[") << points[k].x() << ", " << points[k].y() << ", " << points[k].z()
+      << "]";
+  return o.str();
+}
+
+Detected detected(const std::vector<Vec3>& points_a, const std::vector<Vec3>& points_b) {
+  std::ostringstream scene;
+  scene << R"(
+end_time: 1.0e-3
+materials:
+  soft: {model: elastic, young: 1.0e7, poisson: 0.3, density: 1000}
+bodies:
+  - name: a
+    type: deformable
+    material: soft
+    element: rod
+    section: {radius: 0.001}
+    mesh: {generate: rod, points: [)"
+        << point_list(points_a) << R"(]}
+    initial_velocity: [0, 0, -1.0]
+  - name: b
+    type: deformable
+    material: soft
+    element: rod
+    section: {radius: 0.001}
+    mesh: {generate: rod, points: [)"
+        << point_list(points_b) << R"(]}
+contacts:
+  - {pair: [a, b]}
+output: {frames: 0}
+)";
+  const Model m = build_model(load_scene(test::write_temp_scene("rod_detect", scene.str())));
+  RodContactSearch search(m);
+  StepTimes st;
+  st.dt_next = 1e-3;
+  Detected out;
+  out.b_first = m.bodies[1].first_node;
+  search.detect(m, st, out.contacts);
+  return out;
+}
+
+// A bent away from B at its middle node by a slope eps (its ends lower),
+// B straight and crossing under it at phi = 30 degrees: each of A's
+// segments has its closest point inside it, eps Dn / (sin^2 phi + eps^2)
+// from the node (the closest points of skew lines). eps = 0.01: 0.08 mm either side, one touch (two
+// contacts there would be nearly parallel constraints, which the sweeps
+// trade impulses between), reported once; eps = 0.1: 0.78 mm either
+// side, beyond a quarter radius, two touches, both reported.
+TEST(RodContactDetect, OneTouchAtABendIsOneContact) {
+  const double D = 0.002001;
+  for (const double eps : {0.01, 0.1}) {
+    // The node at Dn = D sqrt(s^2 + eps^2) / s (s = sin phi), so that the
+    // closest distance, Dn s / sqrt(s^2 + eps^2), is D.
+    const double s = std::sin(std::numbers::pi / 6), Dn = D * std::sqrt(s * s + eps * eps) / s;
+    const std::vector<Vec3> a = {{-0.01, 0, Dn - eps * 0.01}, {0, 0, Dn}, {0.01, 0, Dn - eps * 0.01}};
+    const Vec3 dir(std::cos(std::numbers::pi / 6), s, 0);
+    const std::vector<Vec3> b = {-0.01 * dir, 0.01 * dir};
+    const std::size_t found = detected(a, b).contacts.size();
+    std::printf("A bent by %.2g over B: %zu contacts\n", eps, found);
+    EXPECT_EQ(found, eps < 0.05 ? 1u : 2u) << "eps " << eps;
+  }
+}
+
+// A straight, B flat up to its middle node and then rising towards A by a
+// slope 0.1: B's first segment's closest point is clamped at that node,
+// but the distance still falls into the second segment, whose closest
+// point (eps D / (1 + eps^2) = 0.2 mm past the node) is the touch. Only
+// the second segment's contact is reported.
+TEST(RodContactDetect, AnEndPointWhereTheNextSegmentIsNearerIsNotAContact) {
+  const std::vector<Vec3> a = {{0, -0.01, 0.002001}, {0, 0.01, 0.002001}};
+  const std::vector<Vec3> b = {{-0.01, 0, 0}, {0, 0, 0}, {0.01, 0, 0.001}};
+  const Detected found = detected(a, b);
+  ASSERT_EQ(found.contacts.size(), 1u);
+  EXPECT_EQ(found.b_nodes(0), (std::vector<int>{1, 2}));
+}
+
 // A plectoneme (demos/rods/plectoneme.yaml, its own CI size: 40 cells): a
 // soft arch clamped at both ends, the end turned about the line of the
 // ends at 1 turn/s. It writhes into a loop that closes on itself at about
