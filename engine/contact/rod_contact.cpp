@@ -247,7 +247,7 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
     // sweeps trade impulses between them without converging (seen in the
     // plectoneme demo: 50 steps at the sweep budget). Contacts whose
     // segments are the same or adjacent on each rod and whose closest
-    // points are within a quarter of a radius of each other on both rods
+    // points are within half a radius of each other on both rods
     // are one touch: the nearer one (the first found, if equal) stays.
     // Two touches on either side of a kink are farther apart than that
     // and both stay (RodContactDetect tests in test_rods.cpp). Quadratic
@@ -255,7 +255,7 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
     auto adjacent = [](const RodSide& side, int e, int f) {
       return e == f || side.next[e] == f || side.previous[e] == f;
     };
-    const double near_a = 0.25 * a.radius, near_b = 0.25 * b.radius;
+    const double near_a = 0.5 * a.radius, near_b = 0.5 * b.radius;
     for (std::size_t k = 0; k < found_.size(); ++k) {
       const Found& f = found_[k];
       bool merged = false;

@@ -796,7 +796,7 @@ output: {frames: 0}
 // from the node (the closest points of skew lines). eps = 0.01: 0.08 mm either side, one touch (two
 // contacts there would be nearly parallel constraints, which the sweeps
 // trade impulses between), reported once; eps = 0.1: 0.78 mm either
-// side, beyond a quarter radius, two touches, both reported.
+// side, beyond half a radius, two touches, both reported.
 TEST(RodContactDetect, OneTouchAtABendIsOneContact) {
   const double D = 0.002001;
   for (const double eps : {0.01, 0.1}) {
