@@ -13,6 +13,12 @@
 # sum mu_k alpha_k / 2 = 0.422 MPa). Bulk modulus 20 MPa for both (K / G
 # about 50, Poisson's ratio 0.49): nearly incompressible, with a wave speed
 # (140 m/s) that keeps the step near 4 us.
+# Elements: hex8_full (2x2x2 points). One-point hex8 with the stiffness
+# hourglass control (0.05) went unstable once the bottom slipped: the
+# hourglass energy grew to 13 mJ and the internal energy fell below zero
+# by the end of the shear (the frames showed the sides crumpled), which
+# the energy balance, closing, did not flag. K / G = 50 locks the full
+# integration only mildly (nu = 0.49).
 title: rubber block, press then shear
 end_time: 0.073
 materials:
@@ -23,8 +29,7 @@ bodies:
     type: deformable
     material: mooney
     mesh: {generate: box, size: [0.01, 0.01, 0.005], cells: [10, 10, 5], origin: [-0.005, -0.005, 0]}
-    element: hex8
-    hourglass: {model: stiffness, coefficient: 0.05}
+    element: hex8_full
   - name: ground
     type: surface
     shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
