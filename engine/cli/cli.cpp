@@ -342,8 +342,11 @@ void describe(Simulation& sim, std::ostream& out) {
         << ", friction " << fmt(p.mu);
     if (p.orthotropic) out << " / " << fmt(p.mu2) << " (orthotropic)";
     if (p.kind == ContactPair::Kind::bodies)
-      out << (p.a == p.b ? ", self-contact" : ", two-pass node-to-facet");
-    if (p.kind == ContactPair::Kind::ball) out << ", nodes on the ball";
+      out << (p.rod_radius > 0 ? ", rod nodes (spheres of the section's radius) on the facets"
+              : p.a == p.b     ? ", self-contact"
+                               : ", two-pass node-to-facet");
+    if (p.kind == ContactPair::Kind::ball)
+      out << (p.rod_radius > 0 ? ", rod segments on the ball" : ", nodes on the ball");
     out << "\n";
   }
   const ElementCheck& c = sim.element_check();

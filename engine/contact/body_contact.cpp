@@ -114,6 +114,23 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
     for (int b : {c.a, c.b}) {
       if (std::find(bodies_.begin(), bodies_.end(), b) != bodies_.end()) continue;
       const Body& body = m.bodies[b];
+      const RodBatch* rod = nullptr;
+      for (const RodBatch& r : m.rods)
+        if (r.body == b) rod = &r;
+      if (rod) {
+        // A rod: its segments as two-node facets, so that its nodes are the
+        // slave nodes; never a master, nor in the margin.
+        broadphase::BodySurface s{b, {}};
+        for (int e = 0; e < rod->size(); ++e)
+          s.surface.facets.push_back(
+              {rod->conn[2 * e] - body.first_node, rod->conn[2 * e + 1] - body.first_node, -1, -1});
+        facet_start_.emplace_back();
+        node_facets_.emplace_back();
+        surfaces.push_back(std::move(s));
+        bodies_.push_back(b);
+        rod_body_.push_back(1);
+        continue;
+      }
       broadphase::BodySurface s{b, body_boundary(m, body)};
       // The smallest facet edge sets the margin and the depth limit; the
       // mean one says which surface is the finer.
@@ -135,8 +152,13 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
       facets_around_nodes(s.surface, body.node_count, facet_start_.back(), node_facets_.back());
       surfaces.push_back(std::move(s));
       bodies_.push_back(b);
+      rod_body_.push_back(0);
     }
     (c.penalty ? any_penalty_ : any_bipotential_) = true;
+    if (c.rod_radius > 0) {  // a rod (a) on a solid (b): one pass, the rod's nodes the slaves
+      pairs_.push_back({p, c.a, c.b, false, c.penalty, c.rod_radius});
+      continue;
+    }
     if (c.a == c.b) {
       pairs_.push_back({p, c.a, c.a, false, c.penalty});
       continue;
@@ -259,6 +281,7 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
   // node's sum over the facets around it in increasing facet order (the
   // order the serial scatter over facets added them: the same sums).
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    if (rod_body_[k]) continue;  // a rod's slaves need no normal
     const Body& b = m.bodies[bodies_[k]];
     auto& nn = node_normals_[k];
     if (nn.size() != static_cast<std::size_t>(b.node_count)) nn.assign(b.node_count, Vec3::Zero());
@@ -308,8 +331,9 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     {
       const ParallelRegion timed;  // model/parallel_region.hpp
       tbb::parallel_for(std::size_t{0}, slices, [&](std::size_t i) {
-        search_->find_slice(bp, margin_, i * kSlice, std::min(n_slaves, (i + 1) * kSlice), parts[i],
-                            slice_scratch_[i]);
+        // A rod's node: its sphere's radius beyond the margin.
+        search_->find_slice(bp, margin_ + pd.radius, i * kSlice,
+                            std::min(n_slaves, (i + 1) * kSlice), parts[i], slice_scratch_[i]);
       });
     }
     // Concatenated in slice order, each slice copied in parallel to its place.
@@ -386,12 +410,16 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
                   }
                 }
                 if (cp.gap < -depth_limit_ || covered(f, nf, cp)) continue;
-                if (on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals))
+                // A rod's node is a sphere: every facet faces it, and on an
+                // edge or a corner the closest point's direction is its normal.
+                if (pd.radius == 0 &&
+                    on_sharp_feature(cp, f, nf, facet_normal(corners, nf), master_normals))
                   continue;
                 // A facet the node's own surface does not face (their normals not
                 // opposed, e.g. the side of the other body's corner that a corner
                 // node touches) is not its contact.
-                if (cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing) continue;
+                if (pd.radius == 0 && cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing)
+                  continue;
                 const double dist = (s.x[node] - cp.point).norm();
                 const bool better =
                     (cp.inside && !best_inside) || (cp.inside == best_inside && dist < best_dist);
@@ -403,7 +431,7 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
                 best.pair = pd.pair;
                 best.node = node;
                 best.normal = cp.normal;
-                best.gap = cp.gap;
+                best.gap = cp.gap - pd.radius;  // a rod: its section's surface
                 best.masters = nf;
                 for (int i = 0; i < nf; ++i) {
                   best.master_node[i] = mb.first_node + f[i];
@@ -417,7 +445,7 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
             }
           });
     }
-    if (mortar && !pd.second && pd.slave != pd.master)
+    if (mortar && !pd.second && pd.slave != pd.master && pd.radius == 0)
       mortar_weights(m, static_cast<int>(&pd - pairs_.data()), cands, group);
     // In node order (deterministic): the first pass marks its slaves in contact.
     for (int g = 0; g < groups; ++g) {

@@ -9,6 +9,15 @@
 // constraint, and redundant constraints stall the Gauss-Seidel solve). The
 // first pass's slaves whose facets the master covers take mortar weights
 // (mortar.hpp) in place of the closest point's N_i.
+//
+// A rod against a solid (ContactPair::rod_radius > 0) is one pass: the rod's
+// nodes, spheres of the section's radius r about the centreline, are the
+// slaves on the solid's facets (its surface here holds the rod's segments,
+// two-node facets, for the slave node list only). The gap is the node's
+// signed distance to the facet less r; the closest point's direction is
+// the normal on edges and corners too (a sphere meets a convex edge along
+// it, so the sharp-feature and facing filters of two solids do not apply;
+// no mortar). The solid's nodes are not slaves on the rod.
 #pragma once
 
 #include <memory>
@@ -71,6 +80,9 @@ class BodyContactSearch {
     int pair, slave, master;
     bool second = false;  // the second pass of a two-pass pair
     bool penalty = false;
+    // A rod's nodes as the slaves: spheres of this radius (0: a solid's
+    // nodes), ContactPair::rod_radius.
+    double radius = 0;
   };
   // mortar: false for the check at t = 0 (initial_overlaps), which must
   // leave the kept mortar integrals as they were.
@@ -96,6 +108,7 @@ class BodyContactSearch {
   std::unique_ptr<broadphase::CandidateSearch> search_;
   std::vector<PairDirection> pairs_;
   std::vector<int> bodies_;                      // bodies with a surface
+  std::vector<char> rod_body_;                   // per body in bodies_: a rod (segments as facets)
   std::vector<std::vector<Vec3>> predicted_;     // per body in bodies_, local node ids
   std::vector<std::vector<Vec3>> node_normals_;  // per body in bodies_, at x^n
   std::vector<std::vector<Vec3>>

@@ -27,8 +27,11 @@ struct ContactWorkspace {
   std::vector<std::pair<int, int>> ball_edges;
   // detect_contacts, a body against an analytic surface: per candidate node
   // (ContactPair::candidates) its projection and whether it is active.
+  // (surface_active also: per segment of a rod against a ball, whether it
+  // is active, its contact in rod_ball_points.)
   std::vector<SurfacePoint> surface_points;
   std::vector<char> surface_active;
+  std::vector<ContactPoint> rod_ball_points;
   // solve_contacts: the impulse of each contact.
   std::vector<Vec3> impulses;
   // Contacts against analytic surfaces only: the contacts by slave node.

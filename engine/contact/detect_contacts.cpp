@@ -11,7 +11,8 @@
 // position at t^n, and the contact's master is the centre node (weight 1),
 // whose contact point c + R n solve_contacts' lever arms take. The ball's
 // velocity there is V* + omega* x (+-R n), from its prediction; its centre
-// also meets the body's large facets (detect_ball).
+// also meets the body's large facets (detect_ball). A rod meets a ball with
+// its centreline segments (detect_rod_ball).
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -133,6 +134,79 @@ void detect_ball(const Model& m, const StepTimes& st, int p, std::vector<Contact
   }
 }
 
+// A rod (pair.a) against a rigid ball (pair.b): each centreline segment's
+// closest point to the centre c, x0 + s (x1 - x0) with s the clamped
+// projection (Ericson 2005, Real-Time Collision Detection, Sec. 5.1.2),
+// gap = its distance - R - r, normal from c towards it. The rod's nodes as
+// spheres of radius r are the ends s = 0, 1; between them the segment
+// holds a ball smaller than its length, which would pass between the
+// nodes. As a rod pair (rod_contact.hpp, ContactPoint) the slave is the
+// segment's node of larger weight w, the constraint per unit of it: the
+// other node a master of weight -w_other / w on the slave's side
+// (same_side), the centre a master of weight 1 / w (its point c + R n).
+// A closest point at a segment's start is the previous segment's end,
+// reported by that one; at its end, only when the next segment's closest
+// point is its start too (a node nearest the centre, the apex of a bend):
+// where the next one holds an inner point it is the nearer, and two
+// contacts on one constraint would stall the Gauss-Seidel solve. In
+// parallel, each segment its own slot; the active ones in segment order.
+void detect_rod_ball(const Model& m, const StepTimes& st, int p, std::vector<ContactPoint>& out,
+                     ContactWorkspace& ws) {
+  const auto& s = m.state;
+  const ContactPair& pair = m.contacts[p];
+  const Body& ball = m.bodies[pair.b];
+  const int c = ball.first_node;
+  const double R = ball.ball_radius, r = pair.rod_radius;
+  const bool free_ball = m.rigid_of_node[c] >= 0;
+  const int n = static_cast<int>(pair.rod_segments.size());
+  ws.rod_ball_points.resize(pair.rod_segments.size());
+  ws.surface_active.resize(pair.rod_segments.size());
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& rg) {
+      for (int k = rg.begin(); k < rg.end(); ++k) {
+        ws.surface_active[k] = 0;
+        const int a0 = pair.rod_segments[k][0], a1 = pair.rod_segments[k][1];
+        const auto &k0 = m.info.constraint[a0], &k1 = m.info.constraint[a1];
+        if (k0[0] && k0[1] && k0[2] && k1[0] && k1[1] && k1[2] && !free_ball) continue;
+        auto along = [&](int b0, int b1) {  // the clamped projection of c on b0-b1
+          const Vec3 e = s.x[b1] - s.x[b0];
+          const double ee = e.squaredNorm();
+          return ee > 0 ? std::clamp((s.x[c] - s.x[b0]).dot(e) / ee, 0.0, 1.0) : 0.0;
+        };
+        const Vec3 d = s.x[a1] - s.x[a0];
+        const double t = along(a0, a1);
+        if (t == 0 && pair.rod_segment_follows[k]) continue;
+        if (const int next = pair.rod_segment_next[k]; t == 1 && next >= 0)
+          if (along(pair.rod_segments[next][0], pair.rod_segments[next][1]) > 0) continue;
+        const Vec3 arm = s.x[a0] + t * d - s.x[c];
+        const double dist = arm.norm();
+        if (!(dist > 0)) continue;  // the centreline through the centre: no normal
+        const Vec3 normal = arm / dist;
+        const double gap = dist - R - r;
+        const double w[2] = {1 - t, t};
+        const Vec3 v_rod = w[0] * s.v_star[a0] + w[1] * s.v_star[a1];
+        const double un = (v_rod - ball_point_velocity(m, c, R * normal)).dot(normal);
+        if (!(gap + st.dt_next * un < 0)) continue;
+        const int slave = w[1] > w[0] ? 1 : 0;
+        const int nodes[2] = {a0, a1};
+        ContactPoint cp{p, nodes[slave], normal, gap / w[slave], Vec3::Zero()};
+        if (w[1 - slave] > 0) {
+          cp.master_node[cp.masters] = nodes[1 - slave];
+          cp.N[cp.masters++] = -w[1 - slave] / w[slave];
+          cp.same_side = 1;
+        }
+        cp.master_node[cp.masters] = c;
+        cp.N[cp.masters++] = 1 / w[slave];
+        ws.rod_ball_points[k] = cp;
+        ws.surface_active[k] = 1;
+      }
+    });
+  }
+  for (int k = 0; k < n; ++k)
+    if (ws.surface_active[k]) out.push_back(ws.rod_ball_points[k]);
+}
+
 }  // namespace
 
 void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out,
@@ -144,7 +218,10 @@ void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoi
     if (pair.penalty) continue;
     const Body& slave = m.bodies[pair.a];
     if (pair.kind == ContactPair::Kind::ball) {
-      detect_ball(m, st, p, out, ws);
+      if (pair.rod_radius > 0)
+        detect_rod_ball(m, st, p, out, ws);
+      else
+        detect_ball(m, st, p, out, ws);
       continue;
     }
     if (pair.kind != ContactPair::Kind::surface) continue;

@@ -55,11 +55,11 @@ constexpr double kVelocityTolerance = 1e-6;
 constexpr int kParallelColour = 256;
 
 // A frictional contact of rods (with rods, or a rod against an analytic
-// surface): its tangential impulses turn the sections (solve_coupled_contacts,
-// "Rod sections"), so it is solved with the coupled contacts.
+// surface, a ball or a solid's facets; rod_radius is set for those): its
+// tangential impulses turn the sections (solve_coupled_contacts, "Rod
+// sections"), so it is solved with the coupled contacts.
 bool turns_sections(const ContactPair& p) {
-  return p.mu > 0 && (p.kind == ContactPair::Kind::rods ||
-                      (p.kind == ContactPair::Kind::surface && p.rod_radius > 0));
+  return p.mu > 0 && (p.kind == ContactPair::Kind::rods || p.rod_radius > 0);
 }
 
 // A slave node and its masters: the most nodes one contact touches.
@@ -356,17 +356,22 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
   // slave node) had in the last step, scaled to this step's length, applied
   // to the velocities before the sweeps. A rigid ball's contacts against a
   // body's facets share their slave (the centre): they are told apart by
-  // their first master node; rod contacts by their slave and B's node.
+  // their first master node; rod contacts by their slave and B's node, a
+  // rod's segment on a ball by its two nodes (a node can be the slave of
+  // the segments on both sides of it).
   auto key = [&](const ContactPoint& cp) {
     const std::uint64_t pair = static_cast<std::uint64_t>(cp.pair) << 40;
     const ContactPair& p = m.contacts[cp.pair];
-    if (p.kind == ContactPair::Kind::rods && cp.same_side < cp.masters) {
-      // A rod contact: its slave and the first node of B's segment (within
-      // 2^39; beyond, the slave alone, whose contacts then share a start).
-      const Body &a = m.bodies[p.a], &b = m.bodies[p.b];
+    const bool rod_ball = p.kind == ContactPair::Kind::ball && p.rod_radius > 0;
+    if ((p.kind == ContactPair::Kind::rods && cp.same_side < cp.masters) ||
+        (rod_ball && cp.same_side > 0)) {
+      // A rod contact: its slave and the first node of B's segment (a
+      // ball's: the slave's other node), within 2^39; beyond, the slave
+      // alone, whose contacts then share a start.
+      const Body &a = m.bodies[p.a], &b = m.bodies[rod_ball ? p.a : p.b];
       const std::uint64_t s = static_cast<std::uint64_t>(cp.node - a.first_node),
-                          t = static_cast<std::uint64_t>(cp.master_node[cp.same_side] -
-                                                         b.first_node);
+                          t = static_cast<std::uint64_t>(
+                              cp.master_node[rod_ball ? 0 : cp.same_side] - b.first_node);
       const std::uint64_t both = s * static_cast<std::uint64_t>(b.node_count) + t;
       return pair | (std::uint64_t{1} << 39) | (both < (std::uint64_t{1} << 39) ? both : s);
     }

@@ -256,12 +256,22 @@ struct RigidBody {
 
 struct ContactPair {
   // surface: a deformable or rigid body (a) against an analytic surface (b);
-  // bodies: two deformable bodies, or one with itself (a == b);
-  // ball: a deformable body's nodes (a) against a rigid ball (b);
+  // bodies: two deformable bodies, or one with itself (a == b); a rod (a)
+  // against a solid's boundary facets (b): the rod's nodes as slave spheres
+  // of its radius, one pass (contact/body_contact.hpp);
+  // ball: a deformable body's nodes (a) against a rigid ball (b); a rod (a):
+  // its centreline segments against the ball (detect_contacts.cpp);
   // rods: two rod bodies, or one with itself (a == b): centreline segment
   // against segment (contact/rod_contact.hpp).
   enum class Kind { surface, bodies, ball, rods };
   Kind kind = Kind::surface;
+  // Kind::ball with a rod body a: its segments (global node ids, the rod's
+  // element order), whether another segment ends where each starts and the
+  // segment that starts where each ends (-1: none), so that a closest point
+  // at a node is reported once (detect_contacts.cpp).
+  std::vector<std::array<int, 2>> rod_segments;
+  std::vector<char> rod_segment_follows;
+  std::vector<int> rod_segment_next;
   // Kind::ball: body a's boundary facets wider than the ball (body-local
   // node ids, -1 padded), which it meets between their nodes
   // (detect_contacts.cpp).
@@ -276,10 +286,11 @@ struct ContactPair {
   std::vector<int> candidates;
   int a = 0;
   int b = 0;
-  // Kind::surface with a rod body a: its section's radius (a circle's r, a
-  // rectangle's half diagonal); the centreline meets the surface that far
-  // from it (detect_contacts.cpp). Kind::rods: a's and b's (the centrelines
-  // meet at their sum). 0 otherwise.
+  // Kind::surface, ball or bodies with a rod body a: its section's radius
+  // (a circle's r, a rectangle's half diagonal); the centreline meets the
+  // surface, the ball or the facets that far from it (detect_contacts.cpp,
+  // body_contact.cpp). Kind::rods: a's and b's (the centrelines meet at
+  // their sum). 0 otherwise.
   double rod_radius = 0, rod_radius_b = 0;
   double mu = 0;  // Coulomb coefficient (mu1 when orthotropic)
   bool orthotropic = false;

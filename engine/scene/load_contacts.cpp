@@ -21,14 +21,9 @@ ContactDef SceneReader::read_contact(const Value& v) {
   for (std::size_t i = 0; i < s_.contacts.size(); ++i)
     if (same_pair(a.name, b.name, s_.contacts[i].a, s_.contacts[i].b))
       pair.fail("duplicate contact pair (also contacts." + std::to_string(i) + ")");
-  // A rod meets analytic surfaces, other rods and itself (isotropic
-  // friction, below); rod-solid and rod-ball contact are not built yet.
+  // A rod meets analytic surfaces, rigid balls, solids' facets, other rods
+  // and itself (bipotential, isotropic friction: below).
   const BodyDef* rod = a.element == "rod" ? &a : b.element == "rod" ? &b : nullptr;
-  const BodyDef& other = rod == &a ? b : a;
-  if (rod && other.type != "surface" && other.element != "rod")
-    pair.fail("contact of the rod '" + rod->name + "' with '" + other.name +
-              "' is not implemented yet (a rod meets analytic surfaces, rods and itself; "
-              "rod-solid and rod-ball contact are not built)");
   c.a = a.name;
   c.b = b.name;
 

@@ -480,8 +480,7 @@ Model build_model(const SceneDef& def) {
     }
     if (rod_a && rod_b) {
       // Rod against rod, or a rod with itself: centreline segments
-      // (contact/rod_contact.cpp). The loader refuses a rod against any
-      // other kind of body than an analytic surface.
+      // (contact/rod_contact.cpp).
       p.kind = ContactPair::Kind::rods;
       p.a = a;
       p.b = b;
@@ -499,17 +498,43 @@ Model build_model(const SceneDef& def) {
       p.kind = ContactPair::Kind::ball;
       p.a = other;
       p.b = ball;
-      // The facets the ball's centre meets (detect_contacts.cpp): those
-      // wider than the ball (corner 0 to the farthest corner, reference
-      // mesh); under smaller ones the body's nodes hold it.
-      p.ball_facets = ball_facets(m, m.bodies[other], m.bodies[ball].ball_radius);
-      // An eroding body meets the ball with its live boundary's nodes only
-      // (free nodes leave contact); others with all their nodes.
-      if (body_erodes(m, m.bodies[other])) p.candidates = boundary_nodes(m, m.bodies[other], false);
+      if (const RodBatch* rod = rod_a ? rod_a : rod_b) {
+        // A rod meets the ball with its centreline segments, at R + r
+        // (detect_contacts.cpp): no facets, every segment a candidate.
+        p.rod_radius = rod->radius;
+        std::vector<char> ends(m.state.size(), 0);
+        std::vector<int> starting(m.state.size(), -1);
+        for (int e = 0; e < rod->size(); ++e) {
+          ends[rod->conn[2 * e + 1]] = 1;
+          starting[rod->conn[2 * e]] = e;
+        }
+        for (int e = 0; e < rod->size(); ++e) {
+          p.rod_segments.push_back({rod->conn[2 * e], rod->conn[2 * e + 1]});
+          p.rod_segment_follows.push_back(ends[rod->conn[2 * e]]);
+          p.rod_segment_next.push_back(starting[rod->conn[2 * e + 1]]);
+        }
+      } else {
+        // The facets the ball's centre meets (detect_contacts.cpp): those
+        // wider than the ball (corner 0 to the farthest corner, reference
+        // mesh); under smaller ones the body's nodes hold it.
+        p.ball_facets = ball_facets(m, m.bodies[other], m.bodies[ball].ball_radius);
+        // An eroding body meets the ball with its live boundary's nodes
+        // only (free nodes leave contact); others with all their nodes.
+        if (body_erodes(m, m.bodies[other]))
+          p.candidates = boundary_nodes(m, m.bodies[other], false);
+      }
     } else if (a_def && b_def) {
       p.kind = ContactPair::Kind::bodies;
       p.a = a;
       p.b = b;
+      if (const RodBatch* rod = rod_a ? rod_a : rod_b) {
+        // A rod against a solid (deformable or a rigid mesh): the rod's
+        // nodes, spheres of its radius, are the slaves on the solid's
+        // boundary facets (contact/body_contact.cpp), one pass.
+        p.a = rod->body;
+        p.b = rod->body == a ? b : a;
+        p.rod_radius = rod->radius;
+      }
     } else if (a_def || b_def) {
       p.kind = ContactPair::Kind::surface;
       p.a = a_def ? a : b;

@@ -8,12 +8,15 @@
 //
 // Checked here for the pairs whose gap is a closed form at t = 0: a body's
 // boundary nodes against an analytic surface (its candidates, gap() of
-// geometry/analytic_surface.hpp) and a body's nodes against a rigid ball
-// (|x - c| - R). Two meshed bodies overlapping are found by the contact
-// search (contact/), which setup/ may not include: checked when the run
-// starts (Simulation::refuse_initial_overlaps).
+// geometry/analytic_surface.hpp; a rod's less its radius r), a body's nodes
+// against a rigid ball (|x - c| - R) and a rod's centreline segments
+// against a ball (their distance to c, less R + r). Two meshed bodies
+// overlapping (a rod's nodes on a solid's facets too) are found by the
+// contact search (contact/), which setup/ may not include: checked when the
+// run starts (Simulation::refuse_initial_overlaps).
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "model/boundary.hpp"
 #include "setup/setup_parts.hpp"
@@ -47,7 +50,24 @@ void check_initial_penetration(const Model& m, const SceneDef& def) {
       ++count;
       if (-g > depth) depth = -g, deepest = i;
     };
-    if (p.kind == ContactPair::Kind::ball) {
+    if (p.kind == ContactPair::Kind::ball && !p.rod_segments.empty()) {
+      // A rod: the ball's centre against each centreline segment, gap =
+      // distance - R - r, the segment's node nearer the closest point
+      // counted (once) as the one inside.
+      const Vec3& c = m.info.X[other.first_node];
+      std::vector<char> counted(static_cast<std::size_t>(body.node_count), 0);
+      for (const auto& seg : p.rod_segments) {
+        const Vec3 &x0 = m.info.X[seg[0]], d = m.info.X[seg[1]] - x0;
+        const double dd = d.squaredNorm();
+        const double t = dd > 0 ? std::clamp((c - x0).dot(d) / dd, 0.0, 1.0) : 0.0;
+        const double g = (x0 + t * d - c).norm() - other.ball_radius - p.rod_radius;
+        if (!(g < -tol)) continue;
+        const int i = t < 0.5 ? seg[0] : seg[1];
+        if (!counted[i - body.first_node]) ++count;
+        counted[i - body.first_node] = 1;
+        if (-g > depth) depth = -g, deepest = i;
+      }
+    } else if (p.kind == ContactPair::Kind::ball) {
       for (int i = body.first_node; i < body.first_node + body.node_count; ++i) visit(i);
     } else {
       for (int i : p.candidates) visit(i);

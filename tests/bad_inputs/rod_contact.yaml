@@ -1,7 +1,7 @@
-# bad input: a rod against a solid body (issue 15: rods meet analytic surfaces, rods and themselves, not solids yet)
-# line: 24
-# key: contacts.0.pair
-# message: contact of the rod 'wire' with 'block' is not implemented yet
+# bad input: penalty contact of a rod with a solid (rods meet balls and solids' facets with the bipotential method only)
+# line: 25
+# key: contacts.0.method
+# message: penalty contact with the rod 'wire' is not implemented (bipotential only)
 end_time: 1.0e-3
 materials:
   steel:
@@ -22,4 +22,5 @@ bodies:
     mesh: {generate: box, size: [0.1, 0.1, 0.01], cells: [2, 2, 1], origin: [0, -0.05, -0.02]}
 contacts:
   - pair: [wire, block]
+    method: penalty
 output: {frames: 0}

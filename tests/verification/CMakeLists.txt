@@ -21,6 +21,7 @@ impact_add_test(test_contact_patch test_contact_patch.cpp impact_engine)
 impact_add_test(test_rigid_body test_rigid_body.cpp impact_engine)
 impact_add_test(test_shock test_shock.cpp impact_engine)
 impact_add_test(test_rods test_rods.cpp impact_engine)
+impact_add_test(test_rod_contact_solids test_rod_contact_solids.cpp impact_engine)
 target_compile_definitions(test_rods PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_shock PRIVATE IMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,0 +1,464 @@
+// Rods against rigid balls and solids' facets (element: rod bodies in
+// ContactPair::Kind::ball and Kind::bodies): a rod's centreline segments
+// against the ball at R + r (contact/detect_contacts.cpp, detect_rod_ball)
+// and its nodes, spheres of the section's radius r, against the solid's
+// boundary facets (contact/body_contact.cpp), with Coulomb friction turning
+// the sections (contact/solve_contacts.cpp, "Rod sections").
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "contact/contact_geometry.hpp"
+#include "model/boundary.hpp"
+#include "verification_support.hpp"
+
+namespace impact {
+namespace {
+
+constexpr double kE = 2.1e11, kRho = 7800, kG = 9.81;
+
+// ------------------------------------------------------------ rod on a ball
+
+// A beam along x, 0.2 m, 21 cells (the ball's top is inside segment 10,
+// half-way between two nodes), r = 2 mm, 1 um above a fixed rigid ball of
+// R = 10 mm under its middle. Its ends are moved down by delta = 100 um
+// along a velocity table (up and back to 0 over 2T = 0.12 s, as the
+// crossing rods of test_rods.cpp), their sections free: three-point
+// bending of a simply supported span on the ball. Sliding: then the ends
+// move along x from 0.14 s (a ramp to `slide_speed` over 10 ms), so that
+// the contact runs along the rod across node 10 into segment 9.
+std::string ball_scene(double mu, double slide_speed, double end_time) {
+  const std::string v = std::to_string(slide_speed);
+  const std::string table = slide_speed > 0
+                                ? "[[0, 0, 0, 0], [0.06, 0, 0, -0.00166666667], [0.12, 0, 0, 0], "
+                                  "[0.14, 0, 0, 0], [0.15, " +
+                                      v + ", 0, 0], [1.0, " + v + ", 0, 0]]"
+                                : "[[0, 0, 0, 0], [0.06, 0, 0, -0.00166666667], [0.12, 0, 0, 0]]";
+  return R"(
+end_time: )" +
+         std::to_string(end_time) +
+         R"(
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+  hard: {model: rigid, density: 7800}
+bodies:
+  - name: beam
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.002}
+    mesh: {generate: rod, length: 0.2, cells: 21, axis: x, origin: [-0.1, 0, 0.012001]}
+  - name: ball
+    type: rigid
+    material: hard
+    shape: {sphere: {center: [0, 0, 0], radius: 0.01}}
+    motion: fixed
+contacts:
+  - pair: [beam, ball]
+    friction: )" +
+         std::to_string(mu) + R"(
+boundary_conditions:
+  - nodes: {body: beam, group: start}
+    motion: {table: )" +
+         table + R"(}
+  - nodes: {body: beam, group: end}
+    motion: {table: )" +
+         table + R"(}
+output: {frames: 0}
+)";
+}
+
+// The distance from the ball's centre (body 1's node) to the nearest
+// point of the rod's (body 0's) centreline segments.
+double centreline_from_centre(const Model& m) {
+  const Body& rod = m.bodies[0];
+  const Vec3& c = m.state.x[m.bodies[1].first_node];
+  double closest = std::numeric_limits<double>::infinity();
+  for (int i = rod.first_node; i + 1 < rod.first_node + rod.node_count; ++i) {
+    const Vec3 &x0 = m.state.x[i], d = m.state.x[i + 1] - x0;
+    const double t = std::clamp((c - x0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    closest = std::min(closest, (x0 + t * d - c).norm());
+  }
+  return closest;
+}
+
+TEST(RodContactSolids, RodPressedOnABallBalancesTheLoad) {
+  const double r0 = 0.002, R = 0.01, L = 0.2, delta = 0.00166666667 * 0.06;
+  const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
+  // The span's middle held at its height (less the 1 um closed first).
+  const double F_expected = 48 * EI * (delta - 1e-6) / (L * L * L);
+  double closest = 1e9, contact_sum = 0, support_sum = 0;
+  long samples = 0;
+  const RunResult r =
+      test::run_scene("rod_on_ball", ball_scene(0, 0, 0.14), {}, [&](const Simulation& s) {
+        const Model& m = s.model();
+        const Body& a = m.bodies[0];
+        closest = std::min(closest, centreline_from_centre(m));
+        // At rest from 0.12 s: the last 10 ms, every step.
+        if (s.times().t < 0.13) return;
+        contact_sum += m.contacts[0].normal_force;
+        support_sum -= m.state.f_ext_old[a.first_node].z() +
+                       m.state.f_ext_old[a.first_node + a.node_count - 1].z();
+        ++samples;
+      });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  ASSERT_GT(samples, 1000);
+  const double contact = contact_sum / samples, support = support_sum / samples;
+  std::printf(
+      "rod on a ball: mean contact %.6g N, mean supports %.6g N (ratio %.6f), 3-point bending "
+      "%.6g N (ratio %.5f); closest centreline %.9g mm (R + r %.9g); max |energy error| %.2g; "
+      "%ld steps\n",
+      contact, support, support / contact, F_expected, contact / F_expected, closest * 1e3,
+      (R + r0) * 1e3, r.energies.max_abs_error, r.steps);
+  // At rest the supports hold the contact force. The point on the rigid
+  // ball rings at the rod's high modes (+-2% from step to step, measured),
+  // so the means over the last 10 ms (17,000 steps) are compared: 1%.
+  EXPECT_NEAR(support / contact, 1.0, 0.01);
+  // Euler-Bernoulli within 2%, as the crossing rods: the tension of the
+  // held ends (1.56 N here, their x reaction) adds 0.3%, shear takes 0.1%.
+  EXPECT_NEAR(contact / F_expected, 1.0, 0.02);
+  // The ball's top is half-way between two nodes: node spheres alone would
+  // let the centreline 0.94 mm closer (h^2 / (8 (R + r))). The solve holds
+  // the segment's predicted gap at 0, less the closest point's drift along
+  // it over a step (second order): 1e-6 of R + r.
+  EXPECT_GT(closest, (R + r0) * (1 - 1e-6));
+  EXPECT_LT(r.energies.max_abs_error, 0.01);  // as the other contact tests (1%)
+}
+
+// The beam on the ball with friction 0.3, pulled along its axis at 0.1
+// m/s: the contact point runs along the rod, from segment 10 across node 10
+// into segment 9; sliding, the tangential force is mu times the normal one.
+TEST(RodContactSolids, RodSlidingOverABallAtMuTimesTheNormalForce) {
+  const double mu = 0.3, r0 = 0.002, R = 0.01, speed = 0.1, end = 0.22;
+  const double slid = 0.5 * speed * 0.01 + speed * (end - 0.15);  // the table's x travel
+  double closest = 1e9, ratio_lo = 1e9, ratio_hi = 0, fn_sum = 0;
+  long samples = 0;
+  bool segment_9 = false;  // node 9 carried contact force
+  const RunResult r = test::run_scene(
+      "rod_sliding_on_ball", ball_scene(mu, speed, end), {}, [&](const Simulation& s) {
+        const Model& m = s.model();
+        closest = std::min(closest, centreline_from_centre(m));
+        if (m.state.f_contact[m.bodies[0].first_node + 9].norm() > 0) segment_9 = true;
+        const ContactPair& p = m.contacts[0];
+        if (s.times().t > 0.155 && p.normal_force > 0) {  // the ramp done
+          const double ratio = p.tangential_force.norm() / p.normal_force;
+          ratio_lo = std::min(ratio_lo, ratio);
+          ratio_hi = std::max(ratio_hi, ratio);
+          fn_sum += p.normal_force;
+          ++samples;
+        }
+      });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  ASSERT_GT(samples, 1000);
+  const double fn = fn_sum / samples;
+  std::printf(
+      "rod sliding on a ball: |F_t| / F_n in [%.9g, %.9g] (mu %g) at mean F_n %.5g N; friction "
+      "%.5g J against mu F_n x slid %.5g J; closest centreline %.9g mm (R + r %.9g); max "
+      "|energy error| %.2g; %ld steps\n",
+      ratio_lo, ratio_hi, mu, fn, r.energies.friction, mu * fn * slid, closest * 1e3,
+      (R + r0) * 1e3, r.energies.max_abs_error, r.steps);
+  EXPECT_TRUE(segment_9);  // the contact crossed node 10 (7.5 mm slid, the node 4.8 mm off)
+  // Sliding: on the cone's edge (the local solve's tolerance, 1e-6).
+  EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
+  EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
+  // Dissipated: mu F_n times the distance slid, with F_n's mean over the
+  // slide (the rod bends along x before it slides: 2%).
+  EXPECT_NEAR(r.energies.friction / (mu * fn * slid), 1.0, 0.02);
+  EXPECT_GT(closest, (R + r0) * (1 - 1e-6));  // as RodPressedOnABallBalancesTheLoad
+  EXPECT_LT(r.energies.max_abs_error, 0.01);
+}
+
+// ------------------------------------------------------- rod on a block
+
+// A steel rod (r = 2 mm, 0.1 m, 20 cells) along `axis` over the top face
+// (z = 0) of a steel block, 10 mm thick, held at its bottom; gravity.
+// `block` is the block's body text after its name and type.
+std::string block_scene(const std::string& rod_axis, const std::string& rod_origin,
+                        const std::string& rod_velocity, const std::string& block_size,
+                        const std::string& block_cells, const std::string& block_origin, double mu,
+                        double end_time, const std::string& block_type, const std::string& extra) {
+  const bool rigid = block_type == "rigid";
+  return R"(
+end_time: )" +
+         std::to_string(end_time) +
+         R"(
+gravity: [0, 0, -9.81]
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+  hard: {model: rigid, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.002}
+    mesh: {generate: rod, length: 0.1, cells: 20, axis: )" +
+         rod_axis + ", origin: " + rod_origin + R"(}
+    initial_velocity: )" +
+         rod_velocity + R"(
+  - name: block
+    type: )" +
+         block_type +
+         R"(
+    material: )" +
+         (rigid ? "hard\n    motion: fixed" : "steel") +
+         R"(
+    element: hex8
+    mesh: {generate: box, size: )" +
+         block_size + ", cells: " + block_cells + ", origin: " + block_origin + R"(}
+contacts:
+  - pair: [rod, block]
+    friction: )" +
+         std::to_string(mu) + R"(
+)" + (rigid ? std::string() : R"(boundary_conditions:
+  - nodes: {body: block, group: zmin}
+    fix: [x, y, z]
+)" + extra) +
+         R"(output: {frames: 0}
+)";
+}
+
+// The signed distance of x from the top face of the block (body 1) at its
+// current position: the closest point on the facets facing up (outward
+// normal within 45 degrees of +z) that x projects into.
+double above_top_face(const Model& m, const std::vector<broadphase::Facet>& top, const Vec3& x) {
+  const Body& b = m.bodies[1];
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : top) {
+    Vec3 c[4];
+    for (int k = 0; k < 4; ++k) c[k] = m.state.x[b.first_node + f[k]];
+    const ClosestPoint cp = closest_point(x, std::span<const Vec3>(c, 4));
+    if (cp.inside && std::abs(cp.gap) < std::abs(best)) best = cp.gap;
+  }
+  return best;
+}
+
+std::vector<broadphase::Facet> top_facets(const Model& m) {
+  const Body& b = m.bodies[1];
+  std::vector<broadphase::Facet> top;
+  for (const auto& f : body_boundary(m, b).facets) {
+    Vec3 c[4];
+    for (int k = 0; k < 4; ++k) c[k] = m.info.X[b.first_node + f[k]];
+    if (facet_area_vector(c, 4).normalized().z() > 0.7) top.push_back(f);
+  }
+  return top;
+}
+
+// The nearest any rod node (body 0) comes to the block's top face.
+double lowest_over_face(const Model& m, const std::vector<broadphase::Facet>& top) {
+  const Body& rod = m.bodies[0];
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int i = rod.first_node; i < rod.first_node + rod.node_count; ++i)
+    lowest = std::min(lowest, above_top_face(m, top, m.state.x[i]));
+  return lowest;
+}
+
+// The rod along x dropped flat from 0.1 mm above the face at 1 m/s (every
+// node lands in the same step), frictionless: the deformable block rings
+// and throws it back up; the centreline stays r above the moving face.
+TEST(RodContactSolids, RodDroppedFlatOnABlockStaysARadiusAbove) {
+  const double r0 = 0.002;
+  const std::string scene =
+      block_scene("x", "[0, 0, 0.0021]", "[0, 0, -1.0]", "[0.14, 0.04, 0.01]", "[14, 4, 2]",
+                  "[-0.02, -0.02, -0.01]", 0.0, 0.004, "deformable", "");
+  std::vector<broadphase::Facet> top;
+  double lowest = 1e9, first = -1;
+  const RunResult r = test::run_scene("rod_drop_block", scene, {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    if (top.empty()) top = top_facets(m);
+    lowest = std::min(lowest, lowest_over_face(m, top));
+    if (first < 0 && m.contacts[0].active > 0) first = s.times().t;
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  ASSERT_EQ(top.size(), 14u * 4u);
+  // Ballistic arrival at the face: 0.1 mm at 1 m/s (gravity adds 5e-7 of it).
+  const double t_star = 1e-4 / 1.0;
+  std::printf(
+      "rod dropped on a block: first contact %.6g ms (ballistic %.6g), lowest centreline over "
+      "the face %.12g mm (r %g), contact work %.4g J, max |energy error| %.3g, %ld steps\n",
+      first * 1e3, t_star * 1e3, lowest * 1e3, r0 * 1e3, r.energies.contact_work,
+      r.energies.max_abs_error, r.steps);
+  EXPECT_NEAR(first, t_star, 2e-6);  // within about three steps (0.55 us each)
+  // The velocity-level solve holds the predicted gap of each node at 0
+  // against its facet at x^n; the facet's own turn and strain over the step
+  // leave a second-order remainder, dt^2 |a| / 2 of the face's acceleration
+  // (the block rings, ~1e4 m/s^2 at dt = 0.55 us: 1.5 nm), which the next
+  // step takes back: 1e-6 of r, 2 nm (measured 0.4 pm).
+  EXPECT_GT(lowest, r0 * (1 - 1e-6));
+  EXPECT_GT(r.energies.contact_work, 0.0);    // the landing is inelastic
+  EXPECT_LT(r.energies.max_abs_error, 0.02);  // the issue's bound for contact runs (2%)
+}
+
+// The same rod lying on a fixed rigid hex8 block (a meshed rigid body, the
+// facets of its mesh): at rest the contact carries the rod's weight.
+TEST(RodContactSolids, RodRestingOnARigidBlockCarriesItsWeight) {
+  const double r0 = 0.002;
+  const std::string scene =
+      block_scene("x", "[0, 0, 0.0020001]", "[0, 0, 0]", "[0.14, 0.04, 0.01]", "[14, 4, 2]",
+                  "[-0.02, -0.02, -0.01]", 0.0, 0.002, "rigid", "");
+  std::vector<broadphase::Facet> top;
+  double lowest = 1e9, fn = 0;
+  const RunResult r = test::run_scene("rod_rest_rigid", scene, {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    if (top.empty()) top = top_facets(m);
+    lowest = std::min(lowest, lowest_over_face(m, top));
+    fn = m.contacts[0].normal_force;
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  const double weight = kRho * std::numbers::pi * r0 * r0 * 0.1 * kG;
+  std::printf("rod on a rigid block: contact %.9g N, weight %.9g N, lowest centreline %.12g mm\n",
+              fn, weight, lowest * 1e3);
+  // Fixed facets: the impulse that stops the rod's weight each step, exact
+  // to the solve's round-off; 1% as asked.
+  EXPECT_NEAR(fn / weight, 1.0, 0.01);
+  // A fixed flat face: the velocity-level gap is exact to round-off (1e-9 of r).
+  EXPECT_GT(lowest, r0 * (1 - 1e-9));
+  EXPECT_LT(r.energies.max_abs_error, 0.02);
+}
+
+// The rod along x, lying on the deformable block (0.1 um above its face),
+// held along x and y at its start node; the block's bottom is dragged
+// along +x at 50 mm/s (a ramp over 2 ms), so the face slides under the
+// rod: its friction pulls the rod, which its held node keeps in place.
+// Every contact slides: |F_t| / F_n = mu.
+std::string drag_scene(double end_time) {
+  const std::string drag = R"(  - nodes: {body: block, group: zmin}
+    motion: {table: [[0, 0, 0, 0], [0.002, 0.05, 0, 0], [1.0, 0.05, 0, 0]]}
+  - nodes: {body: rod, group: start}
+    fix: [x, y]
+)";
+  std::string s =
+      block_scene("x", "[0, 0, 0.0020001]", "[0, 0, 0]", "[0.14, 0.04, 0.01]", "[14, 4, 2]",
+                  "[-0.02, -0.02, -0.01]", 0.3, end_time, "deformable", drag);
+  // The drag replaces the held bottom.
+  const std::string held = "  - nodes: {body: block, group: zmin}\n    fix: [x, y, z]\n";
+  s.erase(s.find(held), held.size());
+  return s;
+}
+
+TEST(RodContactSolids, RodDraggedAlongABlockSlidesAtMu) {
+  const double mu = 0.3, r0 = 0.002;
+  std::vector<broadphase::Facet> top;
+  double lowest = 1e9, ratio_lo = 1e9, ratio_hi = 0, fn_sum = 0, pull = 0;
+  long samples = 0;
+  const RunResult r =
+      test::run_scene("rod_drag_block", drag_scene(0.012), {}, [&](const Simulation& s) {
+        const Model& m = s.model();
+        if (top.empty()) top = top_facets(m);
+        lowest = std::min(lowest, lowest_over_face(m, top));
+        const ContactPair& p = m.contacts[0];
+        if (s.times().t < 0.004 || !(p.normal_force > 0)) return;
+        const double ratio = p.tangential_force.norm() / p.normal_force;
+        ratio_lo = std::min(ratio_lo, ratio);
+        ratio_hi = std::max(ratio_hi, ratio);
+        fn_sum += p.normal_force;
+        pull += m.state.f_ext_old[m.bodies[0].first_node].x();
+        ++samples;
+      });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  ASSERT_GT(samples, 1000);
+  const double weight = kRho * std::numbers::pi * r0 * r0 * 0.1 * kG;
+  std::printf(
+      "rod dragged on a block: |F_t| / F_n in [%.9g, %.9g] (mu %g), mean F_n %.6g N (weight "
+      "%.6g N), held node's mean x reaction %.5g N (-mu weight %.5g N; the rod rings along its "
+      "axis), lowest centreline over the face %.12g mm, friction %.4g J, max |energy error| "
+      "%.3g, %ld steps\n",
+      ratio_lo, ratio_hi, mu, fn_sum / samples, weight, pull / samples, -mu * weight, lowest * 1e3,
+      r.energies.friction, r.energies.max_abs_error, r.steps);
+  // Sliding from 4 ms (the ramp done at 2 ms): on the cone's edge (the
+  // local solve's tolerance, 1e-6); 1% as asked.
+  EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
+  EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
+  // The face carries the weight (the rod rests; the block's ringing averages out: 1%).
+  EXPECT_NEAR(fn_sum / samples / weight, 1.0, 0.01);
+  EXPECT_GT(lowest, r0 * (1 - 1e-6));  // as RodDroppedFlatOnABlockStaysARadiusAbove
+  EXPECT_GT(r.energies.friction, 0.0);
+  EXPECT_LT(r.energies.max_abs_error, 0.02);
+}
+
+// The section's lever arm on facets: the rod along y, lying on the block,
+// thrown along x at v0 = 0.2 m/s with friction 0.5. Friction at the
+// section's bottom (r below the centreline) slows it and spins it up until
+// it rolls: v = v0 - P / m, omega r = P r^2 / I with I = m r^2 / 2 (a
+// solid circular section about its axis), so it rolls from v = v0 / 3 x 2
+// = 0.1333 m/s on, at t = v0 / (3 mu g) = 13.6 ms. Without the moment on
+// the sections it would slide to rest.
+TEST(RodContactSolids, RodThrownSidewaysOnABlockRollsAtTwoThirdsOfItsSpeed) {
+  const double v0 = 0.2, mu = 0.5;
+  const std::string scene =
+      block_scene("y", "[0.01, -0.015, 0.0020000001]", "[0.2, 0, 0]", "[0.04, 0.12, 0.01]",
+                  "[4, 12, 2]", "[0, -0.02, -0.01]", mu, 0.018, "deformable", "");
+  Vec3 v = Vec3::Zero();
+  double spin = 0;
+  const RunResult r = test::run_scene("rod_roll_block", scene, {}, [&](const Simulation& s) {
+    v = test::body_velocity(s, 0);
+    const RodNodes& rn = s.model().rod_nodes;
+    spin = 0;
+    for (int k = 0; k < rn.size(); ++k) spin += rn.omega[k].y() / rn.size();
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf(
+      "rod thrown sideways on a block: vx %.9g m/s at the end (2/3 v0 = %.9g), spin x r %.9g "
+      "m/s, friction %.4g J, max |energy error| %.3g\n",
+      v.x(), 2 * v0 / 3, spin * 0.002, r.energies.friction, r.energies.max_abs_error);
+  // Rolling: the speed 2/3 v0, and the contact point at rest (v = omega r),
+  // within 1e-5: what the rolling rod leaves is the block face's own
+  // ringing under it (measured 1e-7 of v).
+  EXPECT_NEAR(v.x() / (2 * v0 / 3), 1.0, 1e-5);
+  EXPECT_NEAR(spin * 0.002 / v.x(), 1.0, 1e-5);
+  // Friction dissipated what rolling left: 1/2 m v0^2 less 3/4 m (2 v0 / 3)^2
+  // = m v0^2 / 6 (the rod's mass from its density), within 1%.
+  const double m = kRho * std::numbers::pi * 0.002 * 0.002 * 0.1;
+  EXPECT_NEAR(r.energies.friction / (m * v0 * v0 / 6), 1.0, 0.01);
+  EXPECT_LT(r.energies.max_abs_error, 0.02);
+}
+
+// ------------------------------------------------------------ threads
+
+struct Snapshot {
+  std::vector<Vec3> x;
+  std::vector<Eigen::Quaterniond> q;
+  double error = 0;
+};
+
+Snapshot run_threads(const std::string& name, const std::string& scene, int threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  Snapshot out;
+  const RunResult r = test::run_scene(name, scene, {}, [&](const Simulation& s) {
+    out.x = s.model().state.x;
+    out.q = s.model().rod_nodes.q;
+  });
+  EXPECT_EQ(r.status, "completed");
+  out.error = r.energies.error;
+  return out;
+}
+
+void expect_bitwise(const Snapshot& a, const Snapshot& b) {
+  ASSERT_EQ(a.x.size(), b.x.size());
+  ASSERT_EQ(a.q.size(), b.q.size());
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Vec3)), 0);
+  for (std::size_t r = 0; r < a.q.size(); ++r)
+    EXPECT_EQ(std::memcmp(a.q[r].coeffs().data(), b.q[r].coeffs().data(), 4 * sizeof(double)), 0);
+  EXPECT_EQ(a.error, b.error);
+}
+
+// The drag to 6 ms (sliding friction on facets, the sections turning): 1
+// and 2 threads give the same bits.
+TEST(RodContactSolids, OneAndTwoThreadsBitwise) {
+  const Snapshot a = run_threads("rod_drag_1", drag_scene(0.006), 1),
+                 b = run_threads("rod_drag_2", drag_scene(0.006), 2);
+  expect_bitwise(a, b);
+  std::printf("rod drag, 1 and 2 threads: energy_error %.3g\n", a.error);
+  EXPECT_LT(std::abs(a.error), 0.02);
+}
+
+}  // namespace
+}  // namespace impact
