@@ -2,7 +2,7 @@
 """One frame of a run drawn headless, as a PNG (matplotlib, no display).
 
 Usage: /usr/bin/python3 demos/plot_frame.py OUT PNG [--time T] [--field NAME]
-           [--bodies A,B,..] [--view ELEV,AZIM] [--title TEXT]
+           [--bodies A,B,..] [--view ELEV,AZIM] [--range LO,HI] [--title TEXT]
 
 Reads OUT/BODY.pvd for every body that wrote frames (or those of
 --bodies), takes the frame nearest to time T (default: the last), and
@@ -11,7 +11,8 @@ draws each body's outer surface (the faces towards the viewer) coloured by the p
 magnitude): 3D bodies as their boundary faces in perspective (painter's
 order, shaded, VIEW elevation and azimuth in degrees, default 25,-60), 2D bodies
 (quad4 and tri3 in the x-y plane) as their cells, rods as thick lines. A
-colour bar names the array and its range over the drawn bodies. Needs
+colour bar names the array and its range over the drawn bodies (or
+LO..HI, beyond which the colours saturate). Needs
 Debian's matplotlib and the vtk module (/usr/bin/python3). ParaView shows
 the same frames interactively (OUT/BODY.pvd).
 """
@@ -86,6 +87,7 @@ def main():
     ap.add_argument("--field", default="velocity")
     ap.add_argument("--bodies")
     ap.add_argument("--view", default="25,-60")
+    ap.add_argument("--range")
     ap.add_argument("--title")
     a = ap.parse_args()
     names = a.bodies.split(",") if a.bodies else sorted(
@@ -102,6 +104,8 @@ def main():
         raise SystemExit(f"plot_frame: no frames under {a.out}")
     lo = min(d[3].min() for d in drawn)
     hi = max(d[3].max() for d in drawn)
+    if a.range:
+        lo, hi = (float(x) for x in a.range.split(","))
     norm = matplotlib.colors.Normalize(lo, hi if hi > lo else lo + 1)
     cmap = plt.get_cmap("viridis")
     flat = all(d[4] for d in drawn)
@@ -161,7 +165,7 @@ def main():
         ax.set_zlabel("z (m)")
     ax.tick_params(labelsize=7)
     sm = matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap)
-    fig.colorbar(sm, ax=ax, shrink=0.7, label=a.field + (" (magnitude)" if a.field in
+    fig.colorbar(sm, ax=ax, shrink=0.7, extend="max" if a.range else "neither", label=a.field + (" (magnitude)" if a.field in
                                                          ("velocity", "displacement") else ""))
     ax.set_title(a.title or f"{', '.join(d[0] for d in drawn)} at t = {t_drawn:.4g} s", fontsize=9)
     fig.tight_layout()
