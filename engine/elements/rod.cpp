@@ -155,10 +155,25 @@ RodReference reference_state(const RodNode& a, const RodNode& b, double L0) {
 //   dW/dx_a = -n, dW/dx_b = n, dW/dtheta_a = g - t, dW/dtheta_b = t.
 // Equilibrium holds by construction: the forces sum to zero, and
 // (g - t) + t + x_a x (-n) + x_b x n = g + (x_b - x_a) x n = 0.
-RodForces element_forces(const RodNode& a, const RodNode& b, const RodReference& ref,
-                         const RodStiffness& k) {
+namespace {
+
+// The element's state once for both the forces and the step: the
+// kinematics and the two left Jacobians they use.
+struct ElementState {
+  Kinematics kin;
+  Mat3 Jinv, Jhalf;  // J_l^-1(psi), J_l(psi / 2)
+};
+ElementState element_state(const RodNode& a, const RodNode& b, double L0) {
+  ElementState e;
+  e.kin = kinematics(a, b, L0);
+  e.Jinv = left_jacobian_inverse(e.kin.psi);
+  e.Jhalf = left_jacobian(0.5 * e.kin.psi);
+  return e;
+}
+
+RodForces forces_of(const ElementState& es, const RodReference& ref, const RodStiffness& k) {
   const double L0 = ref.L0;
-  const Kinematics kin = kinematics(a, b, L0);
+  const Kinematics& kin = es.kin;
   RodForces r;
   r.Gamma = kin.Gamma;
   r.kappa = kin.kappa;
@@ -169,8 +184,8 @@ RodForces element_forces(const RodNode& a, const RodNode& b, const RodReference&
   r.m = kin.Rm * r.M;
   r.W = 0.5 * L0 * (eG.dot(r.N) + eK.dot(r.M));
 
-  const Mat3 Jinv = left_jacobian_inverse(kin.psi);
-  const Mat3 Jhalf = left_jacobian(0.5 * kin.psi);
+  const Mat3& Jinv = es.Jinv;
+  const Mat3& Jhalf = es.Jhalf;
   const Vec3 g = r.n.cross(kin.dx);
   // B^T g = 1/2 R_a J_l^-T(psi) J_l(psi/2)^T R_a^T g.
   const Vec3 t =
@@ -180,6 +195,13 @@ RodForces element_forces(const RodNode& a, const RodNode& b, const RodReference&
   r.m_a = g - t;
   r.m_b = t;
   return r;
+}
+
+}  // namespace
+
+RodForces element_forces(const RodNode& a, const RodNode& b, const RodReference& ref,
+                         const RodStiffness& k) {
+  return forces_of(element_state(a, b, ref.L0), ref, k);
 }
 
 // ---------------------------------------------------------------- masses
@@ -264,15 +286,17 @@ double element_stable_step(const RodNode& a, const RodNode& b, const RodReferenc
   return element_stable_step(a, b, ref, k, s, rho, element_forces(a, b, ref, k));
 }
 
-double element_stable_step(const RodNode& a, const RodNode& b, const RodReference& ref,
-                           const RodStiffness& k, const RodSection& s, double rho,
-                           const RodForces& f) {
+namespace {
+
+double stable_step_of(const ElementState& es, const RodNode& b, const RodReference& ref,
+                      const RodStiffness& k, const RodSection& s, double rho,
+                      const RodForces& f) {
   const double L0 = ref.L0;
-  const Kinematics kin = kinematics(a, b, L0);
+  const Kinematics& kin = es.kin;
   const RodNodeMass nm = lumped_node_mass(rho, s, L0);
   const Mat3 Rb = b.q.toRotationMatrix();
-  const Mat3 Jinv = left_jacobian_inverse(kin.psi);
-  const Mat3 Bm = 0.5 * kin.Ra * left_jacobian(0.5 * kin.psi) * Jinv * kin.Ra.transpose();
+  const Mat3& Jinv = es.Jinv;
+  const Mat3 Bm = 0.5 * kin.Ra * es.Jhalf * Jinv * kin.Ra.transpose();
   const Vec3 xp = kin.dx / L0;
 
   // D M^-1/2, column blocks (x_a, theta_a, x_b, theta_b): a translation
@@ -296,7 +320,9 @@ double element_stable_step(const RodNode& a, const RodNode& b, const RodReferenc
   Eigen::Matrix<double, 6, 1> c;
   c << k.C_Gamma(), k.C_K();
   G = (c * L0).cwiseSqrt().asDiagonal() * G;
-  const Eigen::Matrix<double, 6, 6> A = G * G.transpose();
+  // Coefficient-wise (a lazy product): the general product's blocked
+  // kernel costs more than the 432 multiply-adds at this size.
+  const Eigen::Matrix<double, 6, 6> A = G.lazyProduct(G.transpose());
   const double gershgorin = A.cwiseAbs().rowwise().sum().maxCoeff();
   const double lam_mat = std::min(gershgorin, A.norm());
 
@@ -306,6 +332,22 @@ double element_stable_step(const RodNode& a, const RodNode& b, const RodReferenc
                          (0.5 * (nn * xp.norm() - f.n.dot(xp)) / (rho * Imin) +
                           2 * nn / (rho * L0 * std::sqrt(s.area * Imin)) + mm / (rho * L0 * Imin));
   return 2 / std::sqrt(lam_mat + lam_geo);
+}
+
+}  // namespace
+
+double element_stable_step(const RodNode& a, const RodNode& b, const RodReference& ref,
+                           const RodStiffness& k, const RodSection& s, double rho,
+                           const RodForces& f) {
+  return stable_step_of(element_state(a, b, ref.L0), b, ref, k, s, rho, f);
+}
+
+RodForces element_forces(const RodNode& a, const RodNode& b, const RodReference& ref,
+                         const RodStiffness& k, const RodSection& s, double rho, double& dt) {
+  const ElementState es = element_state(a, b, ref.L0);
+  const RodForces f = forces_of(es, ref, k);
+  dt = stable_step_of(es, b, ref, k, s, rho, f);
+  return f;
 }
 
 // ---------------------------------------------------------------- SO(3)

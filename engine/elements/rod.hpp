@@ -128,6 +128,11 @@ double element_stable_step(const RodNode& a, const RodNode& b, const RodReferenc
 double element_stable_step(const RodNode& a, const RodNode& b, const RodReference& ref,
                            const RodStiffness& k, const RodSection& s, double rho,
                            const RodForces& f);
+// The forces and the stable step together, the element's kinematics
+// computed once (the step pass: rod_forces.cpp); the same values as
+// element_forces and element_stable_step.
+RodForces element_forces(const RodNode& a, const RodNode& b, const RodReference& ref,
+                         const RodStiffness& k, const RodSection& s, double rho, double& dt);
 
 // ---------------------------------------------------------------- SO(3)
 

@@ -47,14 +47,14 @@ void rod_internal_forces(Model& m, ElementCheck& out) {
           const int rb = b.first_rod_node + (ib - m.bodies[b.body].first_node);
           const rod::RodNode a{m.state.x[ia], rn.q[ra]}, bn{m.state.x[ib], rn.q[rb]};
           const rod::RodReference ref{b.L0[e], b.Gamma0[e], b.kappa0[e]};
-          const rod::RodForces f = rod::element_forces(a, bn, ref, k);
+          const rod::RodForces f =
+              rod::element_forces(a, bn, ref, k, sec, b.density, b.dt_element[e]);
           b.N[e] = f.N;
           b.M[e] = f.M;
           b.node_terms[4 * e + 0] = f.f_a;
           b.node_terms[4 * e + 1] = f.m_a;
           b.node_terms[4 * e + 2] = f.f_b;
           b.node_terms[4 * e + 3] = f.m_b;
-          b.dt_element[e] = rod::element_stable_step(a, bn, ref, k, sec, b.density, f);
         }
       });
     }

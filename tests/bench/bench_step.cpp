@@ -23,6 +23,9 @@
 // AVX2 builds on the elastic 97k block, 1 thread, with vs_scalar (the
 // scalar build's time / this one's):
 //   ./build/release/tests/bench/bench_step --benchmark_filter=hex8_kernel
+// and rod_element/apart|together: one rod element's forces and stable step
+// (see rod_element):
+//   ./build/release/tests/bench/bench_step --benchmark_filter=rod_element
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -30,11 +33,13 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <string>
 #include <utility>
 
 #include "elements/compute_internal_forces.hpp"
 #include "elements/element_kernel.hpp"
+#include "elements/rod.hpp"
 #include "model/parallel_region.hpp"
 #include "run/simulation.hpp"
 #include "setup/build_model.hpp"
@@ -188,6 +193,54 @@ void kernel_block(benchmark::State& state) {
   if (scalar > 0) state.counters["vs_scalar"] = scalar / (wall / cycles);
 }
 
+// One rod element's forces and stable step (elements/rod.hpp), on 1000
+// deformed states (a 1 cm element of a 1 mm steel circle, stretched and
+// sheared by up to 5%, each node turned by up to 0.5 rad): `together`,
+// the step pass's element_forces(.., dt), the kinematics once; `apart`,
+// element_forces then element_stable_step(.., f), the kinematics twice
+// (the step pass before 2026-12-21). Column s_per_element: one element.
+void rod_element(benchmark::State& state, bool together) {
+  struct Case {
+    rod::RodNode a, b;
+  };
+  static const std::vector<Case> cases = [] {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto turn = [&](double size) {
+      const Vec3 w(u(rng), u(rng), u(rng));
+      return rod::quat_exp(size * w);
+    };
+    std::vector<Case> out;
+    for (int k = 0; k < 1000; ++k) {
+      Case c;
+      c.a.q = turn(0.5);
+      c.b.x = 0.01 * Vec3(0.05 * u(rng), 0.05 * u(rng), 1 + 0.05 * u(rng));
+      c.b.q = turn(0.5);
+      out.push_back(c);
+    }
+    return out;
+  }();
+  const rod::RodSection sec = rod::RodSection::circle(0.001);
+  const rod::RodStiffness k = rod::RodStiffness::from(2.1e11, 0.3, sec);
+  const rod::RodReference ref{0.01, Vec3::Zero(), Vec3::Zero()};
+  for (auto _ : state)
+    for (const Case& c : cases) {
+      double dt = 0;
+      rod::RodForces f;
+      if (together) {
+        f = rod::element_forces(c.a, c.b, ref, k, sec, 7800, dt);
+      } else {
+        f = rod::element_forces(c.a, c.b, ref, k);
+        dt = rod::element_stable_step(c.a, c.b, ref, k, sec, 7800, f);
+      }
+      benchmark::DoNotOptimize(f);
+      benchmark::DoNotOptimize(dt);
+    }
+  state.counters["s_per_element"] = benchmark::Counter(
+      static_cast<double>(cases.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // The best of the repetitions (--benchmark_repetitions), as the driver
 // before Google Benchmark printed.
 double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
@@ -214,6 +267,10 @@ int main(int argc, char** argv) {
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond)
       ->ComputeStatistics("min", minimum);
+  benchmark::RegisterBenchmark("rod_element/apart", rod_element, false)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("rod_element/together", rod_element, true)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
