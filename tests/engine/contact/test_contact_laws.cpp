@@ -335,34 +335,52 @@ TEST(BipotentialIteration, IsotropicFromFarOffRho) {
 // 5e-13 P; the slip term slows it a little (seen 5.9e-13 P): 1e-11 P. The
 // velocities err by at most lambda_max times that, 3.5e-11 V: also 1e-11 of
 // the P V and V scales is the fixed-point tolerance (seen 4.2e-13).
-TEST(BipotentialIteration, LeverArmClosedForms) {
-  std::mt19937 rng(4);
+// Case c of the lever-arm closed forms (a ball of mass M = 2, radius
+// R = 0.01, touched at -R n): stick, slip or separating by c % 3, mu by
+// c % 4, the solution r* built first and q from it.
+struct LeverArmCase {
+  Vec3 n, q, r_star;
+  Mat3 W;
+  double mu;
+  int kind;  // 0 stick, 1 slip, 2 separating
+};
+LeverArmCase lever_arm_case(std::mt19937& rng, int c) {
   std::uniform_real_distribution<double> unit(0, 1);
   const double M = 2.0, R = 0.01;
   const Mat3 inv_inertia = Mat3::Identity() / (0.4 * M * R * R);
+  LeverArmCase k;
+  k.n = random_unit(rng);
+  const Vec3 t = random_tangent(rng, k.n);
+  k.W = Mat3::Zero();
+  add_rigid_body_flexibility(k.W, 1.0, -R * k.n, M, inv_inertia);
+  k.mu = c % 4 == 0 ? 0.0 : c % 4 == 1 ? 0.1 : c % 4 == 2 ? 0.5 : 1.0;
+  const double rn = 0.5 + unit(rng);
+  k.kind = c % 3;
+  if (k.kind == 0) {
+    k.r_star = rn * k.n + 0.6 * k.mu * rn * t;
+    k.q = -k.W * k.r_star;
+  } else if (k.kind == 1) {
+    k.r_star = rn * k.n - k.mu * rn * t;
+    k.q = (0.1 + unit(rng)) * t / M - k.W * k.r_star;
+  } else {
+    k.r_star = Vec3::Zero();
+    k.q = unit(rng) * k.n / M + random_tangent(rng, k.n) / M;
+  }
+  if (k.mu == 0 && k.kind != 2)  // frictionless: only the normal closed form holds
+    k.r_star = std::max(0.0, -k.q.dot(k.n) / k.n.dot(k.W * k.n)) * k.n;
+  return k;
+}
+
+TEST(BipotentialIteration, LeverArmClosedForms) {
+  std::mt19937 rng(4);
   int worst = 0;
   double worst_value = 0, worst_fixed_point = 0;
   for (int c = 0; c < 300; ++c) {
-    const Vec3 n = random_unit(rng), t = random_tangent(rng, n);
-    Mat3 W = Mat3::Zero();
-    add_rigid_body_flexibility(W, 1.0, -R * n, M, inv_inertia);
-    const double mu = c % 4 == 0 ? 0.0 : c % 4 == 1 ? 0.1 : c % 4 == 2 ? 0.5 : 1.0;
-    const double rn = 0.5 + unit(rng);
-    Vec3 r_star, q;
-    const int kind = c % 3;  // 0 stick, 1 slip, 2 separating
-    if (kind == 0) {
-      r_star = rn * n + 0.6 * mu * rn * t;
-      q = -W * r_star;
-    } else if (kind == 1) {
-      r_star = rn * n - mu * rn * t;
-      q = (0.1 + unit(rng)) * t / M - W * r_star;
-    } else {
-      r_star = Vec3::Zero();
-      q = unit(rng) * n / M + random_tangent(rng, n) / M;
-    }
-    if (mu == 0 && kind != 2) {  // frictionless: only the normal closed form holds
-      r_star = std::max(0.0, -q.dot(n) / n.dot(W * n)) * n;
-    }
+    const LeverArmCase lc = lever_arm_case(rng, c);
+    const Vec3 &n = lc.n, &q = lc.q, &r_star = lc.r_star;
+    const Mat3& W = lc.W;
+    const double mu = lc.mu;
+    const int kind = lc.kind;
     const BipotentialResult b = bipotential_iteration(q, n, W, mu, Vec3::Zero());
     ASSERT_TRUE(b.converged) << "case " << c;
     worst = std::max(worst, b.iterations);
@@ -529,29 +547,13 @@ TEST(BipotentialIteration, SticksWithIllConditionedWAtFixedRho) {
 // Coulomb conditions to 1e-13.
 TEST(BipotentialCases, LeverArmClosedForms) {
   std::mt19937 rng(4);
-  std::uniform_real_distribution<double> unit(0, 1);
-  const double M = 2.0, R = 0.01;
-  const Mat3 inv_inertia = Mat3::Identity() / (0.4 * M * R * R);
   double worst_value = 0;
   for (int c = 0; c < 300; ++c) {
-    const Vec3 n = random_unit(rng), t = random_tangent(rng, n);
-    Mat3 W = Mat3::Zero();
-    add_rigid_body_flexibility(W, 1.0, -R * n, M, inv_inertia);
-    const double mu = c % 4 == 0 ? 0.0 : c % 4 == 1 ? 0.1 : c % 4 == 2 ? 0.5 : 1.0;
-    const double rn = 0.5 + unit(rng);
-    Vec3 r_star, q;
-    const int kind = c % 3;  // 0 stick, 1 slip, 2 separating
-    if (kind == 0) {
-      r_star = rn * n + 0.6 * mu * rn * t;
-      q = -W * r_star;
-    } else if (kind == 1) {
-      r_star = rn * n - mu * rn * t;
-      q = (0.1 + unit(rng)) * t / M - W * r_star;
-    } else {
-      r_star = Vec3::Zero();
-      q = unit(rng) * n / M + random_tangent(rng, n) / M;
-    }
-    if (mu == 0 && kind != 2) r_star = std::max(0.0, -q.dot(n) / n.dot(W * n)) * n;
+    const LeverArmCase lc = lever_arm_case(rng, c);
+    const Vec3 &n = lc.n, &q = lc.q, &r_star = lc.r_star;
+    const Mat3& W = lc.W;
+    const double mu = lc.mu;
+    const int kind = lc.kind;
     Vec3 r;
     ASSERT_TRUE(bipotential_cases(q, n, W, mu, r)) << "case " << c;
     const double P = scales(q, W).P;
