@@ -375,8 +375,8 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
     found_.assign(groups, 0);
     best_.resize(groups);
     // Per node (in parallel, each writing its own slot), the facet with the
-    // nearest closest point (an interior projection preferred), if its
-    // predicted gap closes.
+    // nearest closest point (for a solid's node an interior projection
+    // preferred), if its predicted gap closes.
     {
       const ParallelRegion timed;  // model/parallel_region.hpp
       tbb::parallel_for(
@@ -421,8 +421,15 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
                 if (pd.radius == 0 && cp.normal.dot(slave_normals[cands[k0].slave_node]) > -kFacing)
                   continue;
                 const double dist = (s.x[node] - cp.point).norm();
+                // A solid's node: an interior projection first, then the
+                // distance. A rod's node (a sphere): the distance alone. On a
+                // concave part of the solid (a step, a groove, a hole's rim)
+                // a farther facet the node projects inside would beat the
+                // nearer edge, and the section would sink into that edge.
                 const bool better =
-                    (cp.inside && !best_inside) || (cp.inside == best_inside && dist < best_dist);
+                    pd.radius > 0 ? dist < best_dist
+                                  : (cp.inside && !best_inside) ||
+                                        (cp.inside == best_inside && dist < best_dist);
                 if (!better) continue;
                 best_inside = cp.inside;
                 best_dist = dist;

@@ -17,7 +17,10 @@
 // signed distance to the facet less r; the closest point's direction is
 // the normal on edges and corners too (a sphere meets a convex edge along
 // it, so the sharp-feature and facing filters of two solids do not apply;
-// no mortar). The solid's nodes are not slaves on the rod.
+// no mortar). Its facet is the nearest closest point's, by the distance
+// alone (no preference for an interior projection, which on a concave part
+// would pass over a nearer edge); one per node. The solid's nodes are not
+// slaves on the rod.
 #pragma once
 
 #include <memory>

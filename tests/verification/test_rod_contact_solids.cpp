@@ -10,9 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <span>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -418,6 +421,133 @@ TEST(RodContactSolids, RodThrownSidewaysOnABlockRollsAtTwoThirdsOfItsSpeed) {
   // = m v0^2 / 6 (the rod's mass from its density), within 1%.
   const double m = kRho * std::numbers::pi * 0.002 * 0.002 * 0.1;
   EXPECT_NEAR(r.energies.friction / (m * v0 * v0 / 6), 1.0, 0.01);
+  EXPECT_LT(r.energies.max_abs_error, 0.02);
+}
+
+// ------------------------------------------------- rod over a groove
+
+// A fixed rigid hex8 block, 120 mm along y, with a groove along y in its
+// top face (z = 0): 3.2 mm wide (x in [-1.6, 1.6] mm), 0.9 mm deep, between
+// two 4 mm wide shoulders; under them 2.1 mm of block. In x-z the nodes are
+// x = -5.6, -1.6, 1.6, 5.6 mm and z = -3, -0.9, 0 mm; along y 12 cells of
+// 10 mm; the groove's column has the lower layer only. Gmsh 4.1 ASCII, one
+// volume entity, type 5 (8-node hexahedra, bottom loop counter-clockwise
+// seen from +z, then the top loop).
+std::string groove_msh() {
+  const double xs[4] = {-0.0056, -0.0016, 0.0016, 0.0056}, zs[3] = {-0.003, -0.0009, 0.0};
+  constexpr int ny = 12;
+  auto id = [&](int i, int j, int k) { return 1 + i + 4 * (j + (ny + 1) * k); };
+  std::ostringstream o;
+  o.precision(17);
+  const int nodes = 4 * (ny + 1) * 3;
+  o << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  o << "$Nodes\n1 " << nodes << " 1 " << nodes << "\n3 1 0 " << nodes << "\n";
+  for (int n = 1; n <= nodes; ++n) o << n << "\n";
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i < 4; ++i) o << xs[i] << " " << -0.06 + 0.01 * j << " " << zs[k] << "\n";
+  o << "$EndNodes\n";
+  std::ostringstream cells;
+  int count = 0;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < 3; ++i) {
+        if (k == 1 && i == 1) continue;  // the groove
+        cells << ++count;
+        for (int kk : {k, k + 1})
+          for (int c : {id(i, j, kk), id(i + 1, j, kk), id(i + 1, j + 1, kk), id(i, j + 1, kk)})
+            cells << " " << c;
+        cells << "\n";
+      }
+  o << "$Elements\n1 " << count << " 1 " << count << "\n3 1 5 " << count << "\n"
+    << cells.str() << "$EndElements\n";
+  return o.str();
+}
+
+// The rod (r = 2 mm, 0.1 m, 20 cells) along y over the groove's middle,
+// 0.1 um above where its section rests on the two rims (x = +-1.6 mm, z =
+// 0): centreline at z = sqrt(r^2 - 1.6^2) = 1.2 mm. Gravity, frictionless.
+std::string groove_scene() {
+  return R"(
+end_time: 0.003
+gravity: [0, 0, -9.81]
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+  hard: {model: rigid, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.002}
+    mesh: {generate: rod, length: 0.1, cells: 20, axis: y, origin: [0, -0.05, 0.0012001]}
+  - name: block
+    type: rigid
+    material: hard
+    motion: fixed
+    element: hex8
+    mesh: {file: rod_groove.msh}
+contacts:
+  - pair: [rod, block]
+output: {frames: 0}
+)";
+}
+
+// The distance of x from the nearest boundary facet of body 1 (x outside it).
+double from_solid(const Model& m, const std::vector<broadphase::Facet>& facets, const Vec3& x) {
+  const Body& b = m.bodies[1];
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : facets) {
+    Vec3 c[4];
+    for (int k = 0; k < 4; ++k) c[k] = m.state.x[b.first_node + f[k]];
+    best = std::min(best, (x - closest_point(x, std::span<const Vec3>(c, 4)).point).norm());
+  }
+  return best;
+}
+
+// Every node over the groove is nearer the two rims (2 mm, edges) than the
+// groove's floor (2.1 mm below the centreline, a facet it projects inside);
+// the floor is within the search's reach (r + 0.2 of the smallest edge, 0.9
+// mm: 2.18 mm). Chosen by an interior projection first, the floor would be
+// every node's contact, 0.1 mm away: the rod would fall through the rims.
+TEST(RodContactSolids, RodOverAGrooveRestsOnItsRims) {
+  const double r0 = 0.002, z_rest = 0.0012;
+  const auto dir = std::filesystem::temp_directory_path() / "impact_tests";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "rod_groove.msh") << groove_msh();
+  std::vector<broadphase::Facet> facets;
+  double closest = 1e9, z_lo = 1e9, z_hi = -1e9;
+  const RunResult r = test::run_scene("rod_groove", groove_scene(), {}, [&](const Simulation& s) {
+    const Model& m = s.model();
+    if (facets.empty()) facets = body_boundary(m, m.bodies[1]).facets;
+    const Body& rod = m.bodies[0];
+    for (int i = rod.first_node; i < rod.first_node + rod.node_count; ++i)
+      closest = std::min(closest, from_solid(m, facets, m.state.x[i]));
+    if (s.times().t < 0.002) return;
+    for (int i = rod.first_node; i < rod.first_node + rod.node_count; ++i) {
+      z_lo = std::min(z_lo, m.state.x[i].z());
+      z_hi = std::max(z_hi, m.state.x[i].z());
+    }
+  });
+  ASSERT_EQ(r.status, "completed") << r.diagnostic;
+  std::printf(
+      "rod over a groove: closest centreline to the block %.12g mm (r %g); centreline z in "
+      "[%.12g, %.12g] mm over the last 1 ms (on the rims %g); max |energy error| %.3g, %ld "
+      "steps\n",
+      closest * 1e3, r0 * 1e3, z_lo * 1e3, z_hi * 1e3, z_rest * 1e3, r.energies.max_abs_error,
+      r.steps);
+  // One contact per node, the nearer rim: held there exactly (fixed facets),
+  // the node slides along that rim's circle over the step, under the other
+  // rim's radius by at most its speed times a step (the landing's,
+  // sqrt(2 g 0.1 um) = 1.4 mm/s, x 0.55 us: 0.8 nm, 4e-7 of r), which the
+  // next step takes back: 1e-6 of r (measured 0.54 nm, at the landing).
+  EXPECT_GT(closest, r0 * (1 - 1e-6));
+  // At rest on the two rims, the nodes trading rims from step to step: each
+  // step the held rim lets the node slide by about g dt^2 (3 pm) along its
+  // circle, so the height stays within a few of those of 1.2 mm: 1e-8 of r,
+  // 20 pm (measured 1.9 pm under).
+  EXPECT_NEAR(z_lo, z_rest, 1e-8 * r0);
+  EXPECT_NEAR(z_hi, z_rest, 1e-8 * r0);
   EXPECT_LT(r.energies.max_abs_error, 0.02);
 }
 
