@@ -311,6 +311,22 @@ bool Simulation::check_stability(std::string& why) {
                                  : "");
     return false;
   }
+  // The internal energy is the work the elements' stresses took in from a
+  // stress-free start: stored strain energy plus the plastic and the bulk
+  // viscosity's work, none of them negative. Below -10% of the largest
+  // energy it is no longer an energy of the material: elements turning
+  // inside out through their hourglass modes give their "strain energy"
+  // to the kinetic one, and the balance, of which both are terms, stays
+  // closed (demos/seeds/rubber_block.yaml in one-point hex8 with the
+  // stiffness hourglass control: -18 mJ after the slip, balanced to 1e-3).
+  if (st.step >= kEnergyGraceSteps && energies_.internal < -0.1 * energies_.scale) {
+    const Energies& e = energies_;
+    why = at() + "the internal energy fell below zero: " + fmt(e.internal) +
+          " J against the largest energy " + fmt(e.scale) + " J (hourglass " + fmt(e.hourglass) +
+          " J): elements are deforming through their hourglass or inverting modes (a stiffer " +
+          "hourglass control, a finer mesh or a fully integrated element)";
+    return false;
+  }
   return true;
 }
 

@@ -2,7 +2,9 @@
 // the rigid wall) the bi-potential contact keeps the element step, while the
 // penalty step falls with the spring stiffness, as 1 / sqrt(scale) once the
 // springs dominate (REFERENCES.md: dt <= 2 / sqrt(k / m); OpenRadioss
-// measured the same law). Both numbers are printed.
+// measured the same law). Both numbers are printed. With them, the stops
+// the energy balance cannot see, since what trips them is one of its terms:
+// contact that creates energy, an internal energy below zero.
 #include <cmath>
 
 #include "setup/build_model.hpp"
@@ -156,6 +158,52 @@ TEST(Penalty, StepShrinksWithStiffnessWhileBipotentialKeepsTheElementStep) {
       slow.steps, slow.max_energy_error, contact_work);
   EXPECT_LT(slow.max_energy_error, 0.005);
   EXPECT_GT(contact_work, -0.02 * 1.35);
+}
+
+// A rubber block pressed and sheared on a plane in one-point hex8 with the
+// stiffness hourglass control (demos/seeds/rubber_block.yaml as it was
+// until 2026-12-21): once its bottom slips, the hourglass modes grow and
+// the elements' internal energy falls below zero, while the balance,
+// whose terms they both are, stays within 1e-3. The run stops (exit 3)
+// when internal < -10% of the largest energy, as the balance's bound:
+// measured at t = 59.1 ms, internal -1.99 mJ against 19.6 mJ. The same
+// block fully integrated (hex8_full, the demo now) completes: the rubber
+// study's 8 runs (demos/seeds/rubber/study.csv).
+TEST(StabilityStops, InternalEnergyBelowZeroIsUnstable) {
+  double t_stop = 0;
+  const RunResult r = test::run_scene("rubber_hourglass", R"(
+end_time: 0.073
+materials:
+  mooney: {model: mooney_rivlin, density: 1100, c10: 0.1863e6, c01: 0.00979e6, bulk: 20.0e6}
+bodies:
+  - name: block
+    type: deformable
+    material: mooney
+    mesh: {generate: box, size: [0.01, 0.01, 0.005], cells: [10, 10, 5], origin: [-0.005, -0.005, 0]}
+    element: hex8
+    hourglass: {model: stiffness, coefficient: 0.05}
+  - name: ground
+    type: surface
+    shape: {plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
+contacts:
+  - {pair: [block, ground], method: bipotential, friction: 0.5}
+boundary_conditions:
+  - nodes: {body: block, box: [[-1, -1, 0.005], [1, 1, 1]]}
+    motion:
+      table: [[0, 0, 0, 0], [1.0e-3, 0, 0, -0.05], [1.0e-2, 0, 0, -0.05], [1.1e-2, 0, 0, 0],
+              [1.2e-2, 0, 0, 0], [1.3e-2, 0.05, 0, 0]]
+output: {frames: 0}
+)", {},
+                                      [&](const Simulation& s) { t_stop = s.times().t; });
+  std::printf("rubber block, one-point hex8 with stiffness hourglass: %s at %.4g s: %s\n",
+              r.status.c_str(), t_stop, r.diagnostic.c_str());
+  EXPECT_EQ(r.status, "unstable");
+  EXPECT_NE(r.diagnostic.find("the internal energy fell below zero"), std::string::npos)
+      << r.diagnostic;
+  // After the slip (the shear starts at 12 ms; the bottom lets go near
+  // 45 ms) and before the end.
+  EXPECT_GT(t_stop, 0.045);
+  EXPECT_LT(t_stop, 0.073);
 }
 
 }  // namespace
