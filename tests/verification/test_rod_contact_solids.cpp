@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -557,17 +558,23 @@ struct Snapshot {
   std::vector<Vec3> x;
   std::vector<Eigen::Quaterniond> q;
   double error = 0;
+  long steps = 0;
 };
 
-Snapshot run_threads(const std::string& name, const std::string& scene, int threads) {
+// `each` (if any) sees every step too.
+Snapshot run_threads(const std::string& name, const std::string& scene,
+                     const std::vector<std::string>& sets, int threads,
+                     const std::function<void(const Simulation&)>& each = {}) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   Snapshot out;
-  const RunResult r = test::run_scene(name, scene, {}, [&](const Simulation& s) {
+  const RunResult r = test::run_scene(name, scene, sets, [&](const Simulation& s) {
     out.x = s.model().state.x;
     out.q = s.model().rod_nodes.q;
+    if (each) each(s);
   });
-  EXPECT_EQ(r.status, "completed");
+  EXPECT_EQ(r.status, "completed") << r.diagnostic;
   out.error = r.energies.error;
+  out.steps = r.steps;
   return out;
 }
 
@@ -580,14 +587,139 @@ void expect_bitwise(const Snapshot& a, const Snapshot& b) {
   EXPECT_EQ(a.error, b.error);
 }
 
-// The drag to 6 ms (sliding friction on facets, the sections turning): 1
-// and 2 threads give the same bits.
+// The parallel loops split their ranges above a grain: 64 (a solid pair's
+// slave nodes), 256 (rod elements, a rod's segments on a ball), 512 (slices
+// of the candidate query, the contacts), 1024 (facets, rod nodes); a colour
+// of the solve runs in parallel from 256 contacts (solve_contacts.cpp). A
+// smaller scene runs each loop as one chunk and cannot differ. A rod of 1190 cells (1 mm, r = 1 mm, 1191 nodes) lands on
+// a steel block of 1200 x 2 x 1 hex8 (1 x 2 x 2 mm cells, 7204 boundary
+// facets, 7206 nodes), 0.1 um above its top face, thrown at (0.2, 0.1,
+// -0.5) m/s with friction 0.3 (every contact sliding, the sections
+// turning), for 299 steps. The rod's nodes sit 0.2 mm along and 0.5 mm
+// across off the block's nodes.
+std::string long_rod_block_scene() {
+  return R"(
+end_time: 1.0
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.001}
+    mesh: {generate: rod, length: 1.19, cells: 1190, axis: x, origin: [-0.5948, 0.0005, 0.0010001]}
+    initial_velocity: [0.2, 0.1, -0.5]
+  - name: block
+    type: deformable
+    material: steel
+    element: hex8
+    mesh: {generate: box, size: [1.2, 0.004, 0.002], cells: [1200, 2, 1], origin: [-0.6, -0.002, -0.002]}
+contacts:
+  - pair: [rod, block]
+    friction: 0.3
+boundary_conditions:
+  - nodes: {body: block, group: zmin}
+    fix: [x, y, z]
+output: {frames: 0}
+)";
+}
+
 TEST(RodContactSolids, OneAndTwoThreadsBitwise) {
-  const Snapshot a = run_threads("rod_drag_1", drag_scene(0.006), 1),
-                 b = run_threads("rod_drag_2", drag_scene(0.006), 2);
+  const std::vector<std::string> sets = {"end_time=4.2e-5"};  // 299 steps
+  long most_active = 0;
+  std::size_t facets = 0;
+  const Snapshot a = run_threads("rod_long_block_1", long_rod_block_scene(), sets, 1,
+                                 [&](const Simulation& s) {
+                                   const Model& m = s.model();
+                                   if (facets == 0)
+                                     facets = body_boundary(m, m.bodies[1]).facets.size();
+                                   most_active = std::max<long>(most_active, m.contacts[0].active);
+                                 }),
+                 b = run_threads("rod_long_block_2", long_rod_block_scene(), sets, 2);
   expect_bitwise(a, b);
-  std::printf("rod drag, 1 and 2 threads: energy_error %.3g\n", a.error);
+  std::printf(
+      "long rod on a block, 1 and 2 threads: %zu block facets, up to %ld contacts, %ld steps, "
+      "energy_error %.3g\n",
+      facets, most_active, a.steps, a.error);
+  // Above every grain (the comment above): the scene's premise.
+  EXPECT_GT(facets, 1024u);
+  EXPECT_GT(most_active, 1024);
+  EXPECT_GT(a.steps, 200);
+  // The balance as any contact run's: the issue's 2% (measured 0.5%, the
+  // 1191 nodes landing at 0.5 m/s in one step and the block ringing).
   EXPECT_LT(std::abs(a.error), 0.02);
+}
+
+// A free rigid ball (R = 10 mm, steel, not held) thrown at (0.3, 0.2, -1)
+// m/s onto the middle of a free rod of 1200 cells (1 mm, r = 1 mm), 1 um
+// above it, friction 0.3, no gravity: the segments' closest points against
+// the centre, the ball's lever arm (N = 1 / w on its centre) and the
+// sections turning, 1201 nodes over the segment loop's grain (256).
+std::string free_ball_scene() {
+  return R"(
+end_time: 1.0
+materials:
+  steel: {model: elastic, young: 2.1e11, poisson: 0.3, density: 7800}
+  hard: {model: rigid, density: 7800}
+bodies:
+  - name: rod
+    type: deformable
+    material: steel
+    element: rod
+    section: {radius: 0.001}
+    mesh: {generate: rod, length: 1.2, cells: 1200, axis: x, origin: [-0.6, 0, 0]}
+  - name: ball
+    type: rigid
+    material: hard
+    shape: {sphere: {center: [0.00025, 0, 0.011001], radius: 0.01}}
+    initial_velocity: [0.3, 0.2, -1.0]
+contacts:
+  - pair: [rod, ball]
+    friction: 0.3
+output: {frames: 0}
+)";
+}
+
+// The momentum of every node (the rod's and the ball's centre) at t^n.
+Vec3 momentum(const Simulation& s) {
+  const Model& m = s.model();
+  Vec3 p = Vec3::Zero();
+  for (int i = 0; i < static_cast<int>(m.state.mass.size()); ++i)
+    p += m.state.mass[i] * s.velocity_at_n(i);
+  return p;
+}
+
+TEST(RodContactSolids, RodHitByAFreeBallOneAndTwoThreadsBitwise) {
+  const std::vector<std::string> sets = {"end_time=6.0e-5"};  // 346 steps
+  Vec3 p0 = Vec3::Zero(), p_end = Vec3::Zero();
+  double worst_z = 0, worst = 0, fn_max = 0;
+  const Snapshot a = run_threads("rod_free_ball_1", free_ball_scene(), sets, 1,
+                                 [&](const Simulation& s) {
+                                   const Vec3 p = momentum(s);
+                                   if (s.times().step == 0) p0 = p;
+                                   p_end = p;
+                                   worst_z = std::max(worst_z, std::abs(p.z() - p0.z()));
+                                   worst = std::max(worst, (p - p0).norm());
+                                   fn_max = std::max(fn_max, s.model().contacts[0].normal_force);
+                                 }),
+                 b = run_threads("rod_free_ball_2", free_ball_scene(), sets, 2);
+  expect_bitwise(a, b);
+  std::printf(
+      "free ball on a rod, 1 and 2 threads: momentum z %.9g -> %.9g kg m/s, largest |p_z - "
+      "p0_z| %.3g, |p - p0| %.3g kg m/s; peak contact %.4g N; %ld steps; energy_error %.3g\n",
+      p0.z(), p_end.z(), worst_z, worst, fn_max, a.steps, a.error);
+  ASSERT_GT(fn_max, 0.0);  // the premise: the ball hit the rod
+  // No external force: the contact's impulse P on its slave node, -N_i P
+  // on the segment's other node (N = -w_o / w_s) and on the ball's centre
+  // (N = 1 / w_s) sum to P (w_s + w_o - 1) / w_s = 0, so rod + ball keep
+  // their momentum along the normal (about -z) and across it to round-off:
+  // one contact (one touch) a step, its impulse added to three velocities
+  // and the momentum summed over 1202 nodes, each 1e-16 of |p0|, over 346
+  // steps: a few 1e-14 of |p0| if it all added up; 1e-13 (measured 8e-16).
+  EXPECT_LT(worst_z, 1e-13 * p0.norm());
+  EXPECT_LT(worst, 1e-13 * p0.norm());
+  EXPECT_LT(std::abs(a.error), 0.02);  // the issue's bound for contact runs (2%)
 }
 
 }  // namespace

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -866,6 +868,8 @@ TEST(Rods, PlectonemeWindsWithoutSelfPenetration) {
 
 // A helical spring held at one end (positions and rotations) and driven at
 // the other, for the curved reference: 1 and 2 threads give the same bits.
+// Run (Rods.OneAndTwoThreadsBitwise) at 1200 cells, over the grains of the
+// rod elements' (256) and the rod nodes' (1024) parallel loops.
 const char* kHelix = R"(
 end_time: 1.0e-3
 materials:
@@ -892,13 +896,16 @@ struct Snapshot {
   double error = 0;
 };
 
+// `each` (if any) sees every step too.
 Snapshot run_rod_scene(const std::string& name, const std::string& scene,
-                       const std::vector<std::string>& sets, int threads) {
+                       const std::vector<std::string>& sets, int threads,
+                       const std::function<void(const Simulation&)>& each = {}) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   Snapshot out;
   const RunResult r = test::run_scene(name, scene, sets, [&](const Simulation& s) {
     out.x = s.model().state.x;
     out.q = s.model().rod_nodes.q;
+    if (each) each(s);
   });
   EXPECT_EQ(r.status, "completed");
   out.error = r.energies.error;
@@ -914,11 +921,30 @@ void expect_bitwise(const Snapshot& a, const Snapshot& b) {
 }
 
 TEST(Rods, OneAndTwoThreadsBitwise) {
-  const Snapshot a = run_rod_scene("rod_helix", kHelix, {}, 1),
-                 b = run_rod_scene("rod_helix", kHelix, {}, 2);
+  // 1200 cells (0.21 mm, dt 36 ns) to 50 us: 1373 steps.
+  const std::vector<std::string> sets = {"bodies.0.mesh.cells=1200", "end_time=5.0e-5"};
+  double before_last = 0;  // the largest |energy_error| over the first 99% of the run
+  const Snapshot a = run_rod_scene("rod_helix", kHelix, sets, 1,
+                                   [&](const Simulation& s) {
+                                     if (s.times().t < 0.99 * 5.0e-5)
+                                       before_last =
+                                           std::max(before_last, std::abs(s.energies().error));
+                                   }),
+                 b = run_rod_scene("rod_helix", kHelix, sets, 2);
   expect_bitwise(a, b);
-  std::printf("helix: energy_error %.3g\n", a.error);
-  EXPECT_LT(std::abs(a.error), 1e-2);
+  std::printf("helix: energy_error %.3g at the end, at most %.3g over the first 99%%\n", a.error,
+              before_last);
+  // Constant steps (36.4 ns) until the last few: the product-form balance
+  // (step/account_energy.cpp) is exact for them but for the trapezoidal
+  // work's miss on the rod's non-linear (finite rotation) terms, second
+  // order in the step: measured 1.7e-7 of the energies in the first steps
+  // (the driven end starting at full speed), below 3e-8 from 1 us on: 1e-6.
+  EXPECT_LT(before_last, 1e-6);
+  // The time left before end_time is split into two equal last steps
+  // (21.5 ns here), a varying step that the product form does not balance:
+  // a fraction of dt / T = 7e-4 of the energies (measured 1.1e-4; 8e-6 to
+  // 1.1e-4 at end times of 50 to 200 us, 1.3e-5 at 200 cells to 1 ms): 1e-3.
+  EXPECT_LT(std::abs(a.error), 1e-3);
 }
 
 // The hairpin to 0.05 s: self-contact with friction since 0.034 s.
