@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -80,6 +82,37 @@ output: {frames: 0}
 )";
 }
 
+// The midspan stiffness of the beam as the engine meshes it, over 48 EI /
+// L^3: `cells` linear Timoshenko elements of one-point (midpoint)
+// integration (elements/rod.hpp), pinned ends, under a tension N (its
+// geometric stiffness N / h per element), the load shared by nodes
+// `loaded` and `loaded` + 1 (a segment's closest point at its middle), the
+// deflection their mean. Linear: small slopes.
+double discrete_three_point_ratio(double EI, double GA, double N, double L, int cells,
+                                  int loaded) {
+  const double h = L / cells;
+  const int n = 2 * (cells + 1);  // w, theta per node
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+  for (int e = 0; e < cells; ++e) {
+    const Eigen::Vector4d bend(0, -1 / h, 0, 1 / h);    // theta'
+    const Eigen::Vector4d shear(-1 / h, -0.5, 1 / h, -0.5);  // w' - theta at the midpoint
+    const Eigen::Vector4d slope(-1 / h, 0, 1 / h, 0);        // w'
+    K.block<4, 4>(2 * e, 2 * e) += h * (EI * bend * bend.transpose() +
+                                        GA * shear * shear.transpose() +
+                                        N * slope * slope.transpose());
+  }
+  for (int d : {0, n - 2}) {  // the ends' w held
+    K.row(d).setZero();
+    K.col(d).setZero();
+    K(d, d) = 1;
+  }
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  f(2 * loaded) = f(2 * loaded + 2) = 0.5;
+  const Eigen::VectorXd u = K.ldlt().solve(f);
+  const double deflection = 0.5 * (u(2 * loaded) + u(2 * loaded + 2));
+  return 1 / deflection / (48 * EI / (L * L * L));
+}
+
 // The distance from the ball's centre (body 1's node) to the nearest
 // point of the rod's (body 0's) centreline segments.
 double centreline_from_centre(const Model& m) {
@@ -99,7 +132,7 @@ TEST(RodContactSolids, RodPressedOnABallBalancesTheLoad) {
   const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
   // The span's middle held at its height (less the 1 um closed first).
   const double F_expected = 48 * EI * (delta - 1e-6) / (L * L * L);
-  double closest = 1e9, contact_sum = 0, support_sum = 0;
+  double closest = 1e9, contact_sum = 0, support_sum = 0, tension_sum = 0;
   long samples = 0;
   const RunResult r =
       test::run_scene("rod_on_ball", ball_scene(0, 0, 0.14), {}, [&](const Simulation& s) {
@@ -109,6 +142,7 @@ TEST(RodContactSolids, RodPressedOnABallBalancesTheLoad) {
         // At rest from 0.12 s: the last 10 ms, every step.
         if (s.times().t < 0.13) return;
         contact_sum += m.contacts[0].normal_force;
+        tension_sum += m.state.f_ext_old[a.first_node + a.node_count - 1].x();
         support_sum -= m.state.f_ext_old[a.first_node].z() +
                        m.state.f_ext_old[a.first_node + a.node_count - 1].z();
         ++samples;
@@ -116,19 +150,31 @@ TEST(RodContactSolids, RodPressedOnABallBalancesTheLoad) {
   ASSERT_EQ(r.status, "completed") << r.diagnostic;
   ASSERT_GT(samples, 1000);
   const double contact = contact_sum / samples, support = support_sum / samples;
+  const double tension = tension_sum / samples;
+  const double GA = 0.9 * kE / 2.6 * std::numbers::pi * r0 * r0;  // 0.9 G A, nu = 0.3
+  const double discrete = discrete_three_point_ratio(EI, GA, tension, L, 21, 10);
   std::printf(
       "rod on a ball: mean contact %.6g N, mean supports %.6g N (ratio %.6f), 3-point bending "
-      "%.6g N (ratio %.5f); closest centreline %.9g mm (R + r %.9g); max |energy error| %.2g; "
-      "%ld steps\n",
-      contact, support, support / contact, F_expected, contact / F_expected, closest * 1e3,
-      (R + r0) * 1e3, r.energies.max_abs_error, r.steps);
+      "%.6g N (ratio %.7f; the 21 elements under the ends' tension %.6g N: %.7f); closest "
+      "centreline %.9g mm (R + r %.9g); max |energy error| %.2g; %ld steps\n",
+      contact, support, support / contact, F_expected, contact / F_expected, tension, discrete,
+      closest * 1e3, (R + r0) * 1e3, r.energies.max_abs_error, r.steps);
   // At rest the supports hold the contact force. The point on the rigid
   // ball rings at the rod's high modes (+-2% from step to step, measured),
   // so the means over the last 10 ms (17,000 steps) are compared: 1%.
   EXPECT_NEAR(support / contact, 1.0, 0.01);
-  // Euler-Bernoulli within 2%, as the crossing rods: the tension of the
-  // held ends (1.56 N here, their x reaction) adds 0.3%, shear takes 0.1%.
-  EXPECT_NEAR(contact / F_expected, 1.0, 0.02);
+  // Three-point bending as the beam is meshed, 1.0104 of the closed form
+  // (measured 1.01037): the load on nodes 10 and 11, h/2 either side of the
+  // middle (h = L / 21), +0.66% for a continuous beam (two loads P/2 there,
+  // the deflection under them); the one-point elements, stiffer than the
+  // beam they mesh (a chord's bending, h / L = 1/21), +0.22%; the held
+  // ends' tension (N = 1.560 N, their x reaction), +2 u^2 / 5 with u^2 =
+  // N L^2 / (4 EI) for a continuous beam, +0.24%; shear, 12 EI / (0.9 G A
+  // L^2), -0.08%. Together (the linear model above, with the measured N)
+  // 1.010363. Left out: the geometric non-linearity beyond the tension
+  // (slopes of 1.5e-3: 1e-6) and the means' steadiness over 10 ms (the
+  // supports agree with them to 6e-6): 1e-4 (measured 7e-6).
+  EXPECT_NEAR(contact / (discrete * F_expected), 1.0, 1e-4);
   // The ball's top is half-way between two nodes: node spheres alone would
   // let the centreline 0.94 mm closer (h^2 / (8 (R + r))). The solve holds
   // the segment's predicted gap at 0, less the closest point's drift along
@@ -170,9 +216,11 @@ TEST(RodContactSolids, RodSlidingOverABallAtMuTimesTheNormalForce) {
       ratio_lo, ratio_hi, mu, fn, r.energies.friction, mu * fn * slid, closest * 1e3,
       (R + r0) * 1e3, r.energies.max_abs_error, r.steps);
   EXPECT_TRUE(segment_9);  // the contact crossed node 10 (7.5 mm slid, the node 4.8 mm off)
-  // Sliding: on the cone's edge (the local solve's tolerance, 1e-6).
-  EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
-  EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
+  // Sliding: on the cone's edge, to the solve's tolerance: its sweeps stop
+  // when they change a contact velocity by less than 1e-6 of the largest
+  // (solve_contacts.cpp, kVelocityTolerance): 1e-6 (measured 9e-9).
+  EXPECT_NEAR(ratio_lo / mu, 1.0, 1e-6);
+  EXPECT_NEAR(ratio_hi / mu, 1.0, 1e-6);
   // Dissipated: mu F_n times the distance slid, with F_n's mean over the
   // slide (the rod bends along x before it slides: 2%).
   EXPECT_NEAR(r.energies.friction / (mu * fn * slid), 1.0, 0.02);
@@ -297,7 +345,15 @@ TEST(RodContactSolids, RodDroppedFlatOnABlockStaysARadiusAbove) {
   // (the block rings, ~1e4 m/s^2 at dt = 0.55 us: 1.5 nm), which the next
   // step takes back: 1e-6 of r, 2 nm (measured 0.4 pm).
   EXPECT_GT(lowest, r0 * (1 - 1e-6));
-  EXPECT_GT(r.energies.contact_work, 0.0);    // the landing is inelastic
+  // The sign is the claim: the velocity-level contact closes the gap
+  // perfectly plastically, so a landing only takes energy. How much has no
+  // closed form: the block's face rings, throws the rod back up and catches
+  // it again, node by node. At most what the rod brought: 1/2 m v0^2 and
+  // gravity's work over the 0.1 mm to the face (the rod ends above it, the
+  // face moving by microns) (measured 71% of it).
+  const double m_rod = kRho * std::numbers::pi * r0 * r0 * 0.1;
+  EXPECT_GT(r.energies.contact_work, 0.0);
+  EXPECT_LT(r.energies.contact_work, 0.5 * m_rod * 1.0 * 1.0 + m_rod * kG * 1e-4);
   EXPECT_LT(r.energies.max_abs_error, 0.02);  // the issue's bound for contact runs (2%)
 }
 
@@ -320,9 +376,12 @@ TEST(RodContactSolids, RodRestingOnARigidBlockCarriesItsWeight) {
   const double weight = kRho * std::numbers::pi * r0 * r0 * 0.1 * kG;
   std::printf("rod on a rigid block: contact %.9g N, weight %.9g N, lowest centreline %.12g mm\n",
               fn, weight, lowest * 1e3);
-  // Fixed facets: the impulse that stops the rod's weight each step, exact
-  // to the solve's round-off; 1% as asked.
-  EXPECT_NEAR(fn / weight, 1.0, 0.01);
+  // Fixed facets: each node's contact alone on its facet (frictionless, the
+  // masters fixed), its impulse the exact one that stops the node's weight
+  // over the step, summed over 21 nodes: round-off. The solve stops at 1e-12
+  // of the impulses' change (solve_contacts.cpp, kTolerance): 1e-12
+  // (measured 1e-16).
+  EXPECT_NEAR(fn / weight, 1.0, 1e-12);
   // A fixed flat face: the velocity-level gap is exact to round-off (1e-9 of r).
   EXPECT_GT(lowest, r0 * (1 - 1e-9));
   EXPECT_LT(r.energies.max_abs_error, 0.02);
@@ -377,14 +436,21 @@ TEST(RodContactSolids, RodDraggedAlongABlockSlidesAtMu) {
       "%.3g, %ld steps\n",
       ratio_lo, ratio_hi, mu, fn_sum / samples, weight, pull / samples, -mu * weight, lowest * 1e3,
       r.energies.friction, r.energies.max_abs_error, r.steps);
-  // Sliding from 4 ms (the ramp done at 2 ms): on the cone's edge (the
-  // local solve's tolerance, 1e-6); 1% as asked.
-  EXPECT_NEAR(ratio_lo / mu, 1.0, 0.01);
-  EXPECT_NEAR(ratio_hi / mu, 1.0, 0.01);
+  // Sliding from 4 ms (the ramp done at 2 ms): on the cone's edge, to the
+  // solve's tolerance, 1e-6 (as RodSlidingOverABallAtMuTimesTheNormalForce;
+  // measured 7e-16: every contact slides the same way).
+  EXPECT_NEAR(ratio_lo / mu, 1.0, 1e-6);
+  EXPECT_NEAR(ratio_hi / mu, 1.0, 1e-6);
   // The face carries the weight (the rod rests; the block's ringing averages out: 1%).
   EXPECT_NEAR(fn_sum / samples / weight, 1.0, 0.01);
   EXPECT_GT(lowest, r0 * (1 - 1e-6));  // as RodDroppedFlatOnABlockStaysARadiusAbove
-  EXPECT_GT(r.energies.friction, 0.0);
+  // Dissipated: mu times the weight times the face's travel under the
+  // held rod (the table: 0.05 m/s x (1 ms of the ramp + 10 ms) = 0.55 mm).
+  // The face carries the weight on average (to 2e-5, above); the rod's
+  // axial ringing (+-0.37 mm/s against the 50 mm/s slip, 0.7%) moves the
+  // slip where it meets the ringing normal force: 1% (measured 0.9988).
+  const double travel = 0.05 * (0.001 + 0.010);
+  EXPECT_NEAR(r.energies.friction / (mu * weight * travel), 1.0, 0.01);
   EXPECT_LT(r.energies.max_abs_error, 0.02);
 }
 
