@@ -130,7 +130,12 @@ double centreline_from_centre(const Model& m) {
 TEST(RodContactSolids, RodPressedOnABallBalancesTheLoad) {
   const double r0 = 0.002, R = 0.01, L = 0.2, delta = 0.00166666667 * 0.06;
   const double EI = kE * std::numbers::pi * std::pow(r0, 4) / 4;
-  // The span's middle held at its height (less the 1 um closed first).
+  // The span's middle held at its height (less the 1 um closed first):
+  // three-point bending, a simply supported beam under a load P at midspan
+  // deflects there by delta = P L^3 / (48 E I) (Timoshenko & Gere,
+  // Mechanics of Materials, the table of deflections of simply supported
+  // beams; from E I w'' = -P x / 2 on [0, L/2], w(0) = 0 and w'(L/2) = 0:
+  // w(L/2) = P L^3 / (48 E I)), so P = 48 E I delta / L^3.
   const double F_expected = 48 * EI * (delta - 1e-6) / (L * L * L);
   double closest = 1e9, contact_sum = 0, support_sum = 0, tension_sum = 0;
   long samples = 0;
@@ -176,7 +181,11 @@ TEST(RodContactSolids, RodPressedOnABallBalancesTheLoad) {
   // supports agree with them to 6e-6): 1e-4 (measured 7e-6).
   EXPECT_NEAR(contact / (discrete * F_expected), 1.0, 1e-4);
   // The ball's top is half-way between two nodes: node spheres alone would
-  // let the centreline 0.94 mm closer (h^2 / (8 (R + r))). The solve holds
+  // hold the nodes at rho = R + r from the centre and let the segment's
+  // middle 0.99 mm closer: the sagitta of a chord h = L / 21 across a circle
+  // of radius rho (its middle at d from the centre, d^2 + (h/2)^2 = rho^2 by
+  // Pythagoras, s = rho - d = rho - sqrt(rho^2 - h^2 / 4), which is
+  // h^2 / (8 rho) = 0.94 mm to first order in h^2 / rho^2). The solve holds
   // the segment's predicted gap at 0, less the closest point's drift along
   // it over a step (second order): 1e-6 of R + r.
   EXPECT_GT(closest, (R + r0) * (1 - 1e-6));
