@@ -85,23 +85,74 @@ inline double reference_size(const Model& m, const Body& b) {
   return (hi - lo).norm();
 }
 
+namespace detail {
+inline std::string overlap_number(double v) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.4g", v);
+  return std::string(t);
+}
+inline std::string overlap_point(const Vec3& x) {
+  std::string out = "(";
+  out += overlap_number(x.x());
+  out += ", ";
+  out += overlap_number(x.y());
+  out += ", ";
+  out += overlap_number(x.z());
+  out += ')';
+  return out;
+}
+// "`count` `what`s of body 'b' is/are inside 'other' at t = 0, up to D m
+// deep (`deepest`); the tolerance ...".
+inline std::string overlap_text(const Body& body, const std::string& other, int count,
+                                const std::string& what, const std::string& deepest, double depth,
+                                double tol) {
+  std::string out = std::to_string(count);
+  out += ' ';
+  out += what;
+  if (count != 1) out += 's';
+  out += " of body '";
+  out += body.name;
+  out += count == 1 ? "' is inside '" : "' are inside '";
+  out += other;
+  out += "' at t = 0, up to ";
+  out += overlap_number(depth);
+  out += " m deep (";
+  out += deepest;
+  out += "); the tolerance is ";
+  out += overlap_number(tol);
+  out += " m (1e-6 of the size): place the bodies apart, or give the contact "
+         "allow_initial_penetration: true to run it so";
+  return out;
+}
+}  // namespace detail
+
 // The message of a contact refused for an overlap at t = 0 (issue 14,
 // defect 10): `count` nodes of `body` inside `other`, the deepest `node`
 // (global id) `depth` m in, against the tolerance `tol`.
 inline std::string initial_overlap_text(const Model& m, const Body& body, const std::string& other,
                                         int count, int node, double depth, double tol) {
-  auto num = [](double v) {
-    char t[32];
-    std::snprintf(t, sizeof t, "%.4g", v);
-    return std::string(t);
-  };
-  const Vec3& x = m.info.X[node];
-  return std::to_string(count) + " node" + (count == 1 ? "" : "s") + " of body '" + body.name +
-         "' " + (count == 1 ? "is" : "are") + " inside '" + other + "' at t = 0, up to " +
-         num(depth) + " m deep (node " + std::to_string(node - body.first_node) + " at (" +
-         num(x.x()) + ", " + num(x.y()) + ", " + num(x.z()) + ")); the tolerance is " + num(tol) +
-         " m (1e-6 of the size): place the bodies apart, or give the contact "
-         "allow_initial_penetration: true to run it so";
+  std::string deepest = "node ";
+  deepest += std::to_string(node - body.first_node);
+  deepest += " at ";
+  deepest += detail::overlap_point(m.info.X[node]);
+  return detail::overlap_text(body, other, count, "node", deepest, depth, tol);
+}
+
+// The same for a rod's centreline segments (its elements) inside a ball:
+// `count` segments, the deepest `element` (the body's element number, its
+// nodes global ids a and b), its point nearest the ball's centre `point`.
+inline std::string initial_segment_overlap_text(const Body& body, const std::string& other,
+                                                int count, int element, int a, int b,
+                                                const Vec3& point, double depth, double tol) {
+  std::string deepest = "element ";
+  deepest += std::to_string(element);
+  deepest += ", between nodes ";
+  deepest += std::to_string(a - body.first_node);
+  deepest += " and ";
+  deepest += std::to_string(b - body.first_node);
+  deepest += ", its point nearest the centre at ";
+  deepest += detail::overlap_point(point);
+  return detail::overlap_text(body, other, count, "segment", deepest, depth, tol);
 }
 
 // True when some element of the body can erode.

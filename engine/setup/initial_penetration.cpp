@@ -10,7 +10,8 @@
 // boundary nodes against an analytic surface (its candidates, gap() of
 // geometry/analytic_surface.hpp; a rod's less its radius r), a body's nodes
 // against a rigid ball (|x - c| - R) and a rod's centreline segments
-// against a ball (their distance to c, less R + r). Two meshed bodies
+// against a ball (their distance to c, less R + r; the message counts and
+// names segments, whose nodes may both be outside). Two meshed bodies
 // overlapping (a rod's nodes on a solid's facets too) are found by the
 // contact search (contact/), which setup/ may not include: checked when the
 // run starts (Simulation::refuse_initial_overlaps).
@@ -52,21 +53,27 @@ void check_initial_penetration(const Model& m, const SceneDef& def) {
     };
     if (p.kind == ContactPair::Kind::ball && !p.rod_segments.empty()) {
       // A rod: the ball's centre against each centreline segment, gap =
-      // distance - R - r, the segment's node nearer the closest point
-      // counted (once) as the one inside.
+      // distance - R - r; the segments (elements) inside are counted and
+      // the deepest named, with its point nearest the centre (which may lie
+      // between its nodes, both outside).
       const Vec3& c = m.info.X[other.first_node];
-      std::vector<char> counted(static_cast<std::size_t>(body.node_count), 0);
-      for (const auto& seg : p.rod_segments) {
+      int element = -1;
+      Vec3 point = Vec3::Zero();
+      for (std::size_t e = 0; e < p.rod_segments.size(); ++e) {
+        const auto& seg = p.rod_segments[e];
         const Vec3 &x0 = m.info.X[seg[0]], d = m.info.X[seg[1]] - x0;
         const double dd = d.squaredNorm();
         const double t = dd > 0 ? std::clamp((c - x0).dot(d) / dd, 0.0, 1.0) : 0.0;
-        const double g = (x0 + t * d - c).norm() - other.ball_radius - p.rod_radius;
+        const Vec3 x = x0 + t * d;
+        const double g = (x - c).norm() - other.ball_radius - p.rod_radius;
         if (!(g < -tol)) continue;
-        const int i = t < 0.5 ? seg[0] : seg[1];
-        if (!counted[i - body.first_node]) ++count;
-        counted[i - body.first_node] = 1;
-        if (-g > depth) depth = -g, deepest = i;
+        ++count;
+        if (-g > depth) depth = -g, element = static_cast<int>(e), point = x;
       }
+      if (count == 0) continue;
+      const auto& seg = p.rod_segments[element];
+      throw SceneError(cd.where, initial_segment_overlap_text(body, other.name, count, element,
+                                                              seg[0], seg[1], point, depth, tol));
     } else if (p.kind == ContactPair::Kind::ball) {
       for (int i = body.first_node; i < body.first_node + body.node_count; ++i) visit(i);
     } else {

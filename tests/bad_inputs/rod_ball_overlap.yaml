@@ -1,7 +1,7 @@
 # bad input: a rod whose centreline passes nearer a rigid ball's centre than R + r at t = 0 (between two of its nodes)
 # line: 22
 # key: contacts.0
-# message: 1 node of body 'wire' is inside 'ball' at t = 0, up to 0.0005 m deep
+# message: 1 segment of body 'wire' is inside 'ball' at t = 0, up to 0.0005 m deep (element 5, between nodes 5 and 6, its point nearest the centre at (0, 0, 0.0105))
 end_time: 1.0e-3
 materials:
   steel: {model: elastic, density: 7800, young: 2.1e11, poisson: 0.3}
