@@ -286,11 +286,10 @@ void describe(Simulation& sim, std::ostream& out) {
         ne += m.batches[bi].size();
         type = m.batches[bi].element_label();
       }
-      for (const RodBatch& r : m.rods)
-        if (&m.bodies[r.body] == &b) {
-          ne += r.size();
-          type = "rod";
-        }
+      if (const RodBatch* r = m.rod_of(static_cast<int>(&b - m.bodies.data()))) {
+        ne += r->size();
+        type = "rod";
+      }
       double mass = 0;
       for (int i = b.first_node; i < b.first_node + b.node_count; ++i) mass += m.state.mass[i];
       out << ", " << ne << " " << type << ", " << b.node_count << " nodes, mass " << fmt(mass)

@@ -114,10 +114,7 @@ BodyContactSearch::BodyContactSearch(const Model& m) {
     for (int b : {c.a, c.b}) {
       if (std::find(bodies_.begin(), bodies_.end(), b) != bodies_.end()) continue;
       const Body& body = m.bodies[b];
-      const RodBatch* rod = nullptr;
-      for (const RodBatch& r : m.rods)
-        if (r.body == b) rod = &r;
-      if (rod) {
+      if (const RodBatch* rod = m.rod_of(b)) {
         // A rod: its segments as two-node facets, so that its nodes are the
         // slave nodes; never a master, nor in the margin.
         broadphase::BodySurface s{b, {}};
@@ -426,10 +423,10 @@ void BodyContactSearch::detect_pairs(const Model& m, double dt, bool penalty,
                 // concave part of the solid (a step, a groove, a hole's rim)
                 // a farther facet the node projects inside would beat the
                 // nearer edge, and the section would sink into that edge.
-                const bool better =
-                    pd.radius > 0 ? dist < best_dist
-                                  : (cp.inside && !best_inside) ||
-                                        (cp.inside == best_inside && dist < best_dist);
+                const bool better = pd.radius > 0
+                                        ? dist < best_dist
+                                        : (cp.inside && !best_inside) ||
+                                              (cp.inside == best_inside && dist < best_dist);
                 if (!better) continue;
                 best_inside = cp.inside;
                 best_dist = dist;

@@ -26,14 +26,11 @@ EdgeHit nearest_edge(const Vec3* x, int n, const Vec3& xs) {
   EdgeHit best;
   double best_d2 = 0;
   for (int k = 0; k < n; ++k) {
-    const Vec3& a = x[k];
-    const Vec3 t = x[(k + 1) % n] - a;
-    const double tt = t.squaredNorm();
     // A zero-length edge (two coincident corners of a quad) is its corner.
-    const double s = tt > 0 ? std::clamp((xs - a).dot(t) / tt, 0.0, 1.0) : 0.0;
-    const double d2 = (xs - (a + s * t)).squaredNorm();
+    const SegmentPoint sp = closest_on_segment(xs, x[k], x[(k + 1) % n]);
+    const double d2 = (xs - sp.point).squaredNorm();
     if (k == 0 || d2 < best_d2) {
-      best = {k, s};
+      best = {k, sp.t};
       best_d2 = d2;
     }
   }

@@ -69,6 +69,7 @@
 #include <span>
 
 #include "geometry/facet.hpp"
+#include "geometry/segment.hpp"  // closest_on_segment: a point's on a straight segment
 
 namespace impact {
 

@@ -169,17 +169,15 @@ void detect_rod_ball(const Model& m, const StepTimes& st, int p, std::vector<Con
         const int a0 = pair.rod_segments[k][0], a1 = pair.rod_segments[k][1];
         const auto &k0 = m.info.constraint[a0], &k1 = m.info.constraint[a1];
         if (k0[0] && k0[1] && k0[2] && k1[0] && k1[1] && k1[2] && !free_ball) continue;
-        auto along = [&](int b0, int b1) {  // the clamped projection of c on b0-b1
-          const Vec3 e = s.x[b1] - s.x[b0];
-          const double ee = e.squaredNorm();
-          return ee > 0 ? std::clamp((s.x[c] - s.x[b0]).dot(e) / ee, 0.0, 1.0) : 0.0;
-        };
-        const Vec3 d = s.x[a1] - s.x[a0];
-        const double t = along(a0, a1);
+        // The clamped projection of c on the segment (geometry/segment.hpp).
+        const SegmentPoint sp = closest_on_segment(s.x[c], s.x[a0], s.x[a1]);
+        const double t = sp.t;
         if (t == 0 && pair.rod_segment_follows[k]) continue;
-        if (const int next = pair.rod_segment_next[k]; t == 1 && next >= 0)
-          if (along(pair.rod_segments[next][0], pair.rod_segments[next][1]) > 0) continue;
-        const Vec3 arm = s.x[a0] + t * d - s.x[c];
+        if (const int next = pair.rod_segment_next[k]; t == 1 && next >= 0) {
+          const auto& after = pair.rod_segments[next];
+          if (closest_on_segment(s.x[c], s.x[after[0]], s.x[after[1]]).t > 0) continue;
+        }
+        const Vec3 arm = sp.point - s.x[c];
         const double dist = arm.norm();
         if (!(dist > 0)) continue;  // the centreline through the centre: no normal
         const Vec3 normal = arm / dist;

@@ -80,12 +80,11 @@ RodContactSearch::RodSide RodContactSearch::side_of(const Model& m, int body) {
   side.body = body;
   side.first_node = b.first_node;
   side.nodes = b.node_count;
-  for (const RodBatch& r : m.rods) {
-    if (r.body != body) continue;
-    side.radius = r.radius;
-    side.closed = r.closed;
-    side.segments = segments_of(r, b.first_node);
-    side.length = r.L0;
+  if (const RodBatch* r = m.rod_of(body)) {
+    side.radius = r->radius;
+    side.closed = r->closed;
+    side.segments = segments_of(*r, b.first_node);
+    side.length = r->L0;
   }
   const int n = static_cast<int>(side.segments.size());
   // The segment ending where each one starts (rod_setup numbers them along

@@ -120,8 +120,9 @@ inline std::string overlap_text(const Body& body, const std::string& other, int 
   out += deepest;
   out += "); the tolerance is ";
   out += overlap_number(tol);
-  out += " m (1e-6 of the size): place the bodies apart, or give the contact "
-         "allow_initial_penetration: true to run it so";
+  out +=
+      " m (1e-6 of the size): place the bodies apart, or give the contact "
+      "allow_initial_penetration: true to run it so";
   return out;
 }
 }  // namespace detail

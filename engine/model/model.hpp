@@ -392,6 +392,13 @@ struct Model {
   int body_of_batch(int batch) const {
     return batch >= 0 ? batches[batch].body : batch <= -2 ? rods[-2 - batch].body : -1;
   }
+  // The RodBatch of a body (a rod body has one, setup/rod_setup.cpp), or
+  // null for a body that is not a rod.
+  const RodBatch* rod_of(int body) const {
+    for (const RodBatch& r : rods)
+      if (r.body == body) return &r;
+    return nullptr;
+  }
 };
 
 }  // namespace impact

@@ -472,12 +472,8 @@ Model build_model(const SceneDef& def) {
       throw SceneError(cd.where, "orthotropic friction with a rigid body is not implemented");
     ContactPair p;
     const bool a_ball = m.bodies[a].ball_radius > 0, b_ball = m.bodies[b].ball_radius > 0;
-    const RodBatch* rod_a = nullptr;
-    const RodBatch* rod_b = nullptr;
-    for (const RodBatch& r : m.rods) {
-      if (r.body == a) rod_a = &r;
-      if (r.body == b) rod_b = &r;
-    }
+    const RodBatch* rod_a = m.rod_of(a);
+    const RodBatch* rod_b = m.rod_of(b);
     if (rod_a && rod_b) {
       // Rod against rod, or a rod with itself: centreline segments
       // (contact/rod_contact.cpp).
@@ -540,8 +536,7 @@ Model build_model(const SceneDef& def) {
       p.a = a_def ? a : b;
       p.b = a_def ? b : a;
       p.candidates = surface_candidates(m, m.bodies[p.a]);
-      for (const RodBatch& r : m.rods)
-        if (r.body == p.a) p.rod_radius = r.radius;
+      if (const RodBatch* rod = m.rod_of(p.a)) p.rod_radius = rod->radius;
     } else {
       throw SceneError(cd.where, "contact between '" + cd.a + "' and '" + cd.b +
                                      "': two analytic surfaces cannot touch anything");

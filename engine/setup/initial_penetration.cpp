@@ -19,6 +19,7 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/segment.hpp"
 #include "model/boundary.hpp"
 #include "setup/setup_parts.hpp"
 
@@ -61,10 +62,7 @@ void check_initial_penetration(const Model& m, const SceneDef& def) {
       Vec3 point = Vec3::Zero();
       for (std::size_t e = 0; e < p.rod_segments.size(); ++e) {
         const auto& seg = p.rod_segments[e];
-        const Vec3 &x0 = m.info.X[seg[0]], d = m.info.X[seg[1]] - x0;
-        const double dd = d.squaredNorm();
-        const double t = dd > 0 ? std::clamp((c - x0).dot(d) / dd, 0.0, 1.0) : 0.0;
-        const Vec3 x = x0 + t * d;
+        const Vec3 x = closest_on_segment(c, m.info.X[seg[0]], m.info.X[seg[1]]).point;
         const double g = (x - c).norm() - other.ball_radius - p.rod_radius;
         if (!(g < -tol)) continue;
         ++count;

@@ -97,9 +97,8 @@ void make_rod(Model& m, int body, const RodMesh& mesh, int material) {
 
 int rod_node_of(const Model& m, int node) {
   const int body = m.info.body[node];
-  for (const RodBatch& b : m.rods)
-    if (b.body == body) return b.first_rod_node + (node - m.bodies[body].first_node);
-  return -1;
+  const RodBatch* b = m.rod_of(body);
+  return b ? b->first_rod_node + (node - m.bodies[body].first_node) : -1;
 }
 
 void finish_rod_rotations(Model& m) {

@@ -5,15 +5,12 @@
 // boundary facets (contact/body_contact.cpp), with Coulomb friction turning
 // the sections (contact/solve_contacts.cpp, "Rod sections").
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
-#include <algorithm>
-#include <cmath>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <cstring>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
-#include <functional>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -88,18 +85,17 @@ output: {frames: 0}
 // geometric stiffness N / h per element), the load shared by nodes
 // `loaded` and `loaded` + 1 (a segment's closest point at its middle), the
 // deflection their mean. Linear: small slopes.
-double discrete_three_point_ratio(double EI, double GA, double N, double L, int cells,
-                                  int loaded) {
+double discrete_three_point_ratio(double EI, double GA, double N, double L, int cells, int loaded) {
   const double h = L / cells;
   const int n = 2 * (cells + 1);  // w, theta per node
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
   for (int e = 0; e < cells; ++e) {
-    const Eigen::Vector4d bend(0, -1 / h, 0, 1 / h);    // theta'
+    const Eigen::Vector4d bend(0, -1 / h, 0, 1 / h);         // theta'
     const Eigen::Vector4d shear(-1 / h, -0.5, 1 / h, -0.5);  // w' - theta at the midpoint
     const Eigen::Vector4d slope(-1 / h, 0, 1 / h, 0);        // w'
-    K.block<4, 4>(2 * e, 2 * e) += h * (EI * bend * bend.transpose() +
-                                        GA * shear * shear.transpose() +
-                                        N * slope * slope.transpose());
+    K.block<4, 4>(2 * e, 2 * e) +=
+        h * (EI * bend * bend.transpose() + GA * shear * shear.transpose() +
+             N * slope * slope.transpose());
   }
   for (int d : {0, n - 2}) {  // the ends' w held
     K.row(d).setZero();
@@ -120,9 +116,8 @@ double centreline_from_centre(const Model& m) {
   const Vec3& c = m.state.x[m.bodies[1].first_node];
   double closest = std::numeric_limits<double>::infinity();
   for (int i = rod.first_node; i + 1 < rod.first_node + rod.node_count; ++i) {
-    const Vec3 &x0 = m.state.x[i], d = m.state.x[i + 1] - x0;
-    const double t = std::clamp((c - x0).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    closest = std::min(closest, (x0 + t * d - c).norm());
+    closest =
+        std::min(closest, (closest_on_segment(c, m.state.x[i], m.state.x[i + 1]).point - c).norm());
   }
   return closest;
 }
@@ -629,49 +624,16 @@ TEST(RodContactSolids, RodOverAGrooveRestsOnItsRims) {
 
 // ------------------------------------------------------------ threads
 
-struct Snapshot {
-  std::vector<Vec3> x;
-  std::vector<Eigen::Quaterniond> q;
-  double error = 0;
-  long steps = 0;
-};
-
-// `each` (if any) sees every step too.
-Snapshot run_threads(const std::string& name, const std::string& scene,
-                     const std::vector<std::string>& sets, int threads,
-                     const std::function<void(const Simulation&)>& each = {}) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  Snapshot out;
-  const RunResult r = test::run_scene(name, scene, sets, [&](const Simulation& s) {
-    out.x = s.model().state.x;
-    out.q = s.model().rod_nodes.q;
-    if (each) each(s);
-  });
-  EXPECT_EQ(r.status, "completed") << r.diagnostic;
-  out.error = r.energies.error;
-  out.steps = r.steps;
-  return out;
-}
-
-void expect_bitwise(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.x.size(), b.x.size());
-  ASSERT_EQ(a.q.size(), b.q.size());
-  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Vec3)), 0);
-  for (std::size_t r = 0; r < a.q.size(); ++r)
-    EXPECT_EQ(std::memcmp(a.q[r].coeffs().data(), b.q[r].coeffs().data(), 4 * sizeof(double)), 0);
-  EXPECT_EQ(a.error, b.error);
-}
-
 // The parallel loops split their ranges above a grain: 64 (a solid pair's
 // slave nodes), 256 (rod elements, a rod's segments on a ball), 512 (slices
 // of the candidate query, the contacts), 1024 (facets, rod nodes); a colour
 // of the solve runs in parallel from 256 contacts (solve_contacts.cpp). A
-// smaller scene runs each loop as one chunk and cannot differ. A rod of 1190 cells (1 mm, r = 1 mm, 1191 nodes) lands on
-// a steel block of 1200 x 2 x 1 hex8 (1 x 2 x 2 mm cells, 7204 boundary
-// facets, 7206 nodes), 0.1 um above its top face, thrown at (0.2, 0.1,
-// -0.5) m/s with friction 0.3 (every contact sliding, the sections
-// turning), for 299 steps. The rod's nodes sit 0.2 mm along and 0.5 mm
-// across off the block's nodes.
+// smaller scene runs each loop as one chunk and cannot differ. A rod of
+// 1190 cells (1 mm, r = 1 mm, 1191 nodes) lands on a steel block of 1200 x
+// 2 x 1 hex8 (1 x 2 x 2 mm cells, 7204 boundary facets, 7206 nodes), 0.1 um
+// above its top face, thrown at (0.2, 0.1, -0.5) m/s with friction 0.3
+// (every contact sliding, the sections turning), for 299 steps. The rod's
+// nodes sit 0.2 mm along and 0.5 mm across off the block's nodes.
 std::string long_rod_block_scene() {
   return R"(
 end_time: 1.0
@@ -704,15 +666,15 @@ TEST(RodContactSolids, OneAndTwoThreadsBitwise) {
   const std::vector<std::string> sets = {"end_time=4.2e-5"};  // 299 steps
   long most_active = 0;
   std::size_t facets = 0;
-  const Snapshot a = run_threads("rod_long_block_1", long_rod_block_scene(), sets, 1,
-                                 [&](const Simulation& s) {
-                                   const Model& m = s.model();
-                                   if (facets == 0)
-                                     facets = body_boundary(m, m.bodies[1]).facets.size();
-                                   most_active = std::max<long>(most_active, m.contacts[0].active);
-                                 }),
-                 b = run_threads("rod_long_block_2", long_rod_block_scene(), sets, 2);
-  expect_bitwise(a, b);
+  const auto sizes = [&](const Simulation& s) {
+    const Model& m = s.model();
+    if (facets == 0) facets = body_boundary(m, m.bodies[1]).facets.size();
+    most_active = std::max<long>(most_active, m.contacts[0].active);
+  };
+  const test::Snapshot a =
+      test::run_threads("rod_long_block_1", long_rod_block_scene(), sets, 1, sizes);
+  const test::Snapshot b = test::run_threads("rod_long_block_2", long_rod_block_scene(), sets, 2);
+  test::expect_bitwise(a, b);
   std::printf(
       "long rod on a block, 1 and 2 threads: %zu block facets, up to %ld contacts, %ld steps, "
       "energy_error %.3g\n",
@@ -769,17 +731,18 @@ TEST(RodContactSolids, RodHitByAFreeBallOneAndTwoThreadsBitwise) {
   const std::vector<std::string> sets = {"end_time=6.0e-5"};  // 346 steps
   Vec3 p0 = Vec3::Zero(), p_end = Vec3::Zero();
   double worst_z = 0, worst = 0, fn_max = 0;
-  const Snapshot a = run_threads("rod_free_ball_1", free_ball_scene(), sets, 1,
-                                 [&](const Simulation& s) {
-                                   const Vec3 p = momentum(s);
-                                   if (s.times().step == 0) p0 = p;
-                                   p_end = p;
-                                   worst_z = std::max(worst_z, std::abs(p.z() - p0.z()));
-                                   worst = std::max(worst, (p - p0).norm());
-                                   fn_max = std::max(fn_max, s.model().contacts[0].normal_force);
-                                 }),
-                 b = run_threads("rod_free_ball_2", free_ball_scene(), sets, 2);
-  expect_bitwise(a, b);
+  const auto balance = [&](const Simulation& s) {
+    const Vec3 p = momentum(s);
+    if (s.times().step == 0) p0 = p;
+    p_end = p;
+    worst_z = std::max(worst_z, std::abs(p.z() - p0.z()));
+    worst = std::max(worst, (p - p0).norm());
+    fn_max = std::max(fn_max, s.model().contacts[0].normal_force);
+  };
+  const test::Snapshot a =
+      test::run_threads("rod_free_ball_1", free_ball_scene(), sets, 1, balance);
+  const test::Snapshot b = test::run_threads("rod_free_ball_2", free_ball_scene(), sets, 2);
+  test::expect_bitwise(a, b);
   std::printf(
       "free ball on a rod, 1 and 2 threads: momentum z %.9g -> %.9g kg m/s, largest |p_z - "
       "p0_z| %.3g, |p - p0| %.3g kg m/s; peak contact %.4g N; %ld steps; energy_error %.3g\n",

@@ -2,13 +2,10 @@
 // elements/rod.hpp wired into the step (setup/rod_setup.cpp,
 // elements/rod_forces.cpp, step/rod_rotations.cpp, the energy account).
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <functional>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -890,48 +887,17 @@ boundary_conditions:
 output: {frames: 0}
 )";
 
-struct Snapshot {
-  std::vector<Vec3> x;
-  std::vector<Eigen::Quaterniond> q;
-  double error = 0;
-};
-
-// `each` (if any) sees every step too.
-Snapshot run_rod_scene(const std::string& name, const std::string& scene,
-                       const std::vector<std::string>& sets, int threads,
-                       const std::function<void(const Simulation&)>& each = {}) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  Snapshot out;
-  const RunResult r = test::run_scene(name, scene, sets, [&](const Simulation& s) {
-    out.x = s.model().state.x;
-    out.q = s.model().rod_nodes.q;
-    if (each) each(s);
-  });
-  EXPECT_EQ(r.status, "completed");
-  out.error = r.energies.error;
-  return out;
-}
-
-void expect_bitwise(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.x.size(), b.x.size());
-  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Vec3)), 0);
-  for (std::size_t r = 0; r < a.q.size(); ++r)
-    EXPECT_EQ(std::memcmp(a.q[r].coeffs().data(), b.q[r].coeffs().data(), 4 * sizeof(double)), 0);
-  EXPECT_EQ(a.error, b.error);
-}
-
 TEST(Rods, OneAndTwoThreadsBitwise) {
   // 1200 cells (0.21 mm, dt 36 ns) to 50 us: 1373 steps.
   const std::vector<std::string> sets = {"bodies.0.mesh.cells=1200", "end_time=5.0e-5"};
   double before_last = 0;  // the largest |energy_error| over the first 99% of the run
-  const Snapshot a = run_rod_scene("rod_helix", kHelix, sets, 1,
-                                   [&](const Simulation& s) {
-                                     if (s.times().t < 0.99 * 5.0e-5)
-                                       before_last =
-                                           std::max(before_last, std::abs(s.energies().error));
-                                   }),
-                 b = run_rod_scene("rod_helix", kHelix, sets, 2);
-  expect_bitwise(a, b);
+  const auto early = [&](const Simulation& s) {
+    if (s.times().t < 0.99 * 5.0e-5)
+      before_last = std::max(before_last, std::abs(s.energies().error));
+  };
+  const test::Snapshot a = test::run_threads("rod_helix", kHelix, sets, 1, early);
+  const test::Snapshot b = test::run_threads("rod_helix", kHelix, sets, 2);
+  test::expect_bitwise(a, b);
   std::printf("helix: energy_error %.3g at the end, at most %.3g over the first 99%%\n", a.error,
               before_last);
   // Constant steps (36.4 ns) until the last few: the product-form balance
@@ -950,8 +916,8 @@ TEST(Rods, OneAndTwoThreadsBitwise) {
 // The hairpin to 0.05 s: self-contact with friction since 0.034 s.
 TEST(Rods, SelfContactOneAndTwoThreadsBitwise) {
   const std::vector<std::string> sets = {"end_time=0.05"};
-  expect_bitwise(run_rod_scene("rod_hairpin_1", hairpin_scene(), sets, 1),
-                 run_rod_scene("rod_hairpin_2", hairpin_scene(), sets, 2));
+  test::expect_bitwise(test::run_threads("rod_hairpin_1", hairpin_scene(), sets, 1),
+                       test::run_threads("rod_hairpin_2", hairpin_scene(), sets, 2));
 }
 
 }  // namespace

@@ -2,15 +2,18 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <Eigen/Geometry>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "scene/scene_loader.hpp"
 #include "run/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "setup/build_model.hpp"
 
 namespace impact::test {
@@ -57,6 +60,43 @@ inline RunResult run_scene(const std::string& name, const std::string& yaml,
   Simulation sim(build_model(def), RunOptions{"", true, false, 1});
   sim.on_step = each;
   return sim.run();
+}
+
+// The bits a run ends with, to compare runs on different thread counts:
+// positions, the rod sections' orientations, the energy error; and its step
+// count.
+struct Snapshot {
+  std::vector<Vec3> x;
+  std::vector<Eigen::Quaterniond> q;
+  double error = 0;
+  long steps = 0;
+};
+
+// run_scene on at most `threads` threads; `each` (if any) sees every step too.
+inline Snapshot run_threads(const std::string& name, const std::string& yaml,
+                            const std::vector<std::string>& sets, int threads,
+                            const std::function<void(const Simulation&)>& each = {}) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  Snapshot out;
+  const RunResult r = run_scene(name, yaml, sets, [&](const Simulation& s) {
+    out.x = s.model().state.x;
+    out.q = s.model().rod_nodes.q;
+    if (each) each(s);
+  });
+  EXPECT_EQ(r.status, "completed") << r.diagnostic;
+  out.error = r.energies.error;
+  out.steps = r.steps;
+  return out;
+}
+
+// The same bits: every position and orientation, and the energy error.
+inline void expect_bitwise(const Snapshot& a, const Snapshot& b) {
+  ASSERT_EQ(a.x.size(), b.x.size());
+  ASSERT_EQ(a.q.size(), b.q.size());
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(Vec3)), 0);
+  for (std::size_t r = 0; r < a.q.size(); ++r)
+    EXPECT_EQ(std::memcmp(a.q[r].coeffs().data(), b.q[r].coeffs().data(), 4 * sizeof(double)), 0);
+  EXPECT_EQ(a.error, b.error);
 }
 
 }  // namespace impact::test

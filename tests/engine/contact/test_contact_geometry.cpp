@@ -264,6 +264,25 @@ TEST(ContactGeometrySegment, DegenerateThrows) {
 
 // --------------------------------------------------------------- triangle
 
+// geometry/segment.hpp (through contact_geometry.hpp): the clamped
+// projection on a straight 3D segment. Exact values: dyadic coordinates, so
+// every operation is exact in double (EXPECT_EQ).
+TEST(ClosestOnSegment, InsideClampedAndZeroLength) {
+  const Vec3 a(1, 2, 3), b(5, 2, 3);  // along x, length 4
+  const SegmentPoint in = closest_on_segment(Vec3(2, 7, -1), a, b);
+  EXPECT_EQ(in.t, 0.25);
+  EXPECT_EQ(in.point, Vec3(2, 2, 3));
+  const SegmentPoint before = closest_on_segment(Vec3(-3, 0, 0), a, b);
+  EXPECT_EQ(before.t, 0.0);
+  EXPECT_EQ(before.point, a);
+  const SegmentPoint beyond = closest_on_segment(Vec3(9, 1, 1), a, b);
+  EXPECT_EQ(beyond.t, 1.0);
+  EXPECT_EQ(beyond.point, b);
+  const SegmentPoint point = closest_on_segment(Vec3(0, 0, 0), a, a);  // a = b: its end a
+  EXPECT_EQ(point.t, 0.0);
+  EXPECT_EQ(point.point, a);
+}
+
 TEST(ContactGeometryTriangle, Regions) {
   const Vec3 x0(0, 0, 0), x1(1, 0, 0), x2(0, 1, 0);  // normal +z
   struct Case {
