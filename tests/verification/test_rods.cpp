@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -178,21 +179,30 @@ boundary_conditions:
 output: {frames: 0}
 )";
 
-TEST(Rods, AxialWaveSpeed) {
+// The wave speed from the sign flips of `value` at the bar's free end
+// (L = 1 m): the first and the fourth flip are 6 L / c apart. Each flip at
+// the linear interpolation between the steps around it.
+double wave_speed(const std::string& name, const std::string& scene,
+                  const std::function<double(const Simulation&)>& value) {
   std::vector<double> flips;
-  double last_t = 0, last_v = 1;
-  test::run_scene("rod_bar", kBar, {}, [&](const Simulation& s) {
-    const Model& m = s.model();
-    const int i = m.bodies[0].first_node + m.bodies[0].node_count - 1;
-    const double v = s.velocity_at_n(i).x(), t = s.times().t;
-    if ((v < 0) != (last_v < 0)) flips.push_back(last_t + (t - last_t) * last_v / (last_v - v));
+  double last_t = 0, last = 1;
+  const RunResult r = test::run_scene(name, scene, {}, [&](const Simulation& s) {
+    const double now = value(s), t = s.times().t;
+    if ((now < 0) != (last < 0)) flips.push_back(last_t + (t - last_t) * last / (last - now));
     last_t = t;
-    last_v = v;
+    last = now;
   });
-  ASSERT_GE(flips.size(), 4u);
-  const double c = 6.0 * 1.0 / (flips[3] - flips[0]);
-  std::printf("axial wave: c %.6g m/s, sqrt(E/rho) %.6g m/s (%zu flips)\n", c, std::sqrt(kE / kRho),
-              flips.size());
+  EXPECT_EQ(r.status, "completed") << r.diagnostic;
+  EXPECT_GE(flips.size(), 4u);
+  return flips.size() < 4 ? 0.0 : 6.0 * 1.0 / (flips[3] - flips[0]);
+}
+
+TEST(Rods, AxialWaveSpeed) {
+  const double c = wave_speed("rod_bar", kBar, [](const Simulation& s) {
+    const Model& m = s.model();
+    return s.velocity_at_n(m.bodies[0].first_node + m.bodies[0].node_count - 1).x();
+  });
+  std::printf("axial wave: c %.6g m/s, sqrt(E/rho) %.6g m/s\n", c, std::sqrt(kE / kRho));
   EXPECT_NEAR(c / std::sqrt(kE / kRho), 1.0, 0.01);
 }
 
@@ -202,26 +212,17 @@ TEST(Rods, AxialWaveSpeed) {
 // sign at L/c, 3L/c, ... with c = sqrt(G J / (rho I_p)) = sqrt(G / rho) for
 // the circle (J = I_p = pi r^4 / 2). Discretisation as the axial case.
 TEST(Rods, TorsionalWaveSpeed) {
-  std::vector<double> flips;
-  double last_t = 0, last_w = 1;
   std::string scene = kBar;
   const std::string v = "initial_velocity: [1.0, 0, 0]", fix = "fix: [x, y, z]";
   scene.replace(scene.find(v), v.size(), "initial_angular_velocity: [1.0, 0, 0]");
   scene.replace(scene.find(fix), fix.size(), "fix: [x, y, z, rx, ry, rz]");
   scene.replace(scene.find("end_time: 1.4e-3"), 16, "end_time: 2.4e-3");
-  const RunResult r = test::run_scene("rod_torsion", scene, {}, [&](const Simulation& s) {
+  const double c = wave_speed("rod_torsion", scene, [](const Simulation& s) {
     const RodNodes& rn = s.model().rod_nodes;
-    const double w = rn.omega[rn.size() - 1].x(), t = s.times().t;
-    if ((w < 0) != (last_w < 0)) flips.push_back(last_t + (t - last_t) * last_w / (last_w - w));
-    last_t = t;
-    last_w = w;
+    return rn.omega[rn.size() - 1].x();
   });
-  ASSERT_EQ(r.status, "completed") << r.diagnostic;
-  ASSERT_GE(flips.size(), 4u);
   const double G = kE / (2 * (1 + kNu));
-  const double c = 6.0 * 1.0 / (flips[3] - flips[0]);
-  std::printf("torsion wave: c %.6g m/s, sqrt(G/rho) %.6g m/s (%zu flips)\n", c,
-              std::sqrt(G / kRho), flips.size());
+  std::printf("torsion wave: c %.6g m/s, sqrt(G/rho) %.6g m/s\n", c, std::sqrt(G / kRho));
   EXPECT_NEAR(c / std::sqrt(G / kRho), 1.0, 0.01);
 }
 
