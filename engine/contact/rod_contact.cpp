@@ -16,6 +16,10 @@ namespace {
 // along the rod they would meet only through a tighter bend, and their
 // gap is below 2r whenever the rod is nearly straight there.
 constexpr double kNeighbourArc = std::numbers::pi / 2;  // times the contact distance
+// The candidates' margin, times the contact distance: twice, so that a
+// pair whose closest points are within it is searched (detect's end rule
+// relies on it).
+constexpr double kMarginFactor = 2;
 
 double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
 
@@ -135,10 +139,7 @@ void RodContactSearch::candidates(PairSearch& p, const Model& m, const std::vect
   x1_.assign(x1.begin() + b.first_node, x1.begin() + b.first_node + b.nodes);
   p.tree.update(x0_, x1_);
   const RodSide& a = p.a;
-  // Twice the contact distance: a pair within it is a candidate, so that
-  // detect's end rule (a closer point on the next segment) finds the pair
-  // that holds the closer point.
-  const double margin = 2 * (a.radius + b.radius);
+  const double margin = kMarginFactor * (a.radius + b.radius);
   for (int i = 0; i < static_cast<int>(a.segments.size()); ++i) {
     broadphase::Box q;
     if (p.self) {
@@ -200,7 +201,7 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
         const Vec3 d = x[side.first_node + side.segments[next][1]] - x[node];
         return (x[node] - other).dot(d) < 0;
       };
-      if (c.distance < 2 * distance) {
+      if (c.distance < kMarginFactor * distance) {
         if (c.t == 1 && searched(p, i, b.next[j]) && falls_into(b, b.next[j], b1, pa)) return;
         if (c.s == 1 && searched(p, a.next[i], j) && falls_into(a, a.next[i], a1, pb)) return;
       }
@@ -249,21 +250,30 @@ void RodContactSearch::detect(const Model& m, const StepTimes& st, std::vector<C
     // points are within half a radius of each other on both rods
     // are one touch: the nearer one (the first found, if equal) stays.
     // Two touches on either side of a kink are farther apart than that
-    // and both stay (RodContactDetect tests in test_rods.cpp). Quadratic
-    // in the pair's contacts, which are few (a segment meets a handful).
+    // and both stay (RodContactDetect tests in test_rods.cpp). found_ is in
+    // the order of A's segments (candidates visits them so): each contact
+    // is compared with those of its own segment and the two beside it.
     auto adjacent = [](const RodSide& side, int e, int f) {
       return e == f || side.next[e] == f || side.previous[e] == f;
     };
+    const int na = static_cast<int>(a.segments.size());
+    found_from_.assign(static_cast<std::size_t>(na) + 1, 0);
+    for (const Found& f : found_) ++found_from_[f.i + 1];
+    for (int e = 0; e < na; ++e) found_from_[e + 1] += found_from_[e];
     const double near_a = 0.5 * a.radius, near_b = 0.5 * b.radius;
     for (std::size_t k = 0; k < found_.size(); ++k) {
       const Found& f = found_[k];
       bool merged = false;
-      for (std::size_t l = 0; l < found_.size() && !merged; ++l) {
-        if (l == k) continue;
-        const Found& g = found_[l];
-        if (g.distance > f.distance || (g.distance == f.distance && l > k)) continue;
-        merged = adjacent(a, f.i, g.i) && adjacent(b, f.j, g.j) && (f.pa - g.pa).norm() < near_a &&
-                 (f.pb - g.pb).norm() < near_b;
+      for (const int e : {a.previous[f.i], f.i, a.next[f.i]}) {
+        if (e < 0) continue;
+        for (int l = found_from_[e]; l < found_from_[e + 1] && !merged; ++l) {
+          if (static_cast<std::size_t>(l) == k) continue;
+          const Found& g = found_[l];
+          if (g.distance > f.distance || (g.distance == f.distance && static_cast<std::size_t>(l) > k))
+            continue;
+          merged = adjacent(b, f.j, g.j) && (f.pa - g.pa).norm() < near_a &&
+                   (f.pb - g.pb).norm() < near_b;
+        }
       }
       if (!merged) out.push_back(f.cp);
     }

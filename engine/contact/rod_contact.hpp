@@ -95,6 +95,7 @@ class RodContactSearch {
     Vec3 pa, pb;      // the closest points
   };
   std::vector<Found> found_;
+  std::vector<int> found_from_;  // found_'s first entry of each segment of A (it is in A's order)
 };
 
 }  // namespace impact
