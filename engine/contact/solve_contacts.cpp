@@ -432,7 +432,7 @@ void solve_coupled_contacts(Model& m, const StepTimes& st, const std::vector<Con
     bool ok = true;
     Vec3 rn;
     if (anisotropic[k]) {
-      // The law's cases first (exact, ten times cheaper: contact_laws.hpp),
+      // The law's cases first (exact, and 20x cheaper: bench_contact local-law),
       // the iteration where they find no root.
       const double mu = m.contacts[cp.pair].mu;
       if (!bipotential_cases(q, cp.normal, W_rigid[k], mu, rn)) {
