@@ -8,7 +8,7 @@
 # half-space formula at this speed: tests/verification/test_hertz.cpp, so
 # the force error has a floor of that order).
 # parallel: 1 because wall time is a metric (each run takes both threads).
-# Regenerate (about 1 min):
+# Regenerate (about 10 s):
 #   ./build/release/engine/impact study demos/studies/hertz_pareto.yaml
 scene: ../hertz/hertz_axisymmetric.yaml
 out: hertz_pareto

@@ -6,7 +6,7 @@
 # impact face's radius 7.17 mm (converged; 7.11-7.22 across codes).
 # parallel: 1 because wall time is a metric: runs at once would share the
 # two cores and distort it (each run takes both threads).
-# Regenerate (about 40 s):
+# Regenerate (about 25 s):
 #   ./build/release/engine/impact study demos/studies/taylor_axisymmetric_pareto.yaml
 scene: ../taylor_bar/taylor_axisymmetric.yaml
 out: taylor_axisymmetric_pareto
