@@ -8,7 +8,7 @@
 # perforations near the limit to leave the plate (the 400 m/s demo is done
 # by 17 us). Fit of Recht-Ipson per mesh: perforation_fit.py.
 # parallel: 1 (two cores, each run takes both threads).
-# Regenerate (36 runs, 11.3 min of run wall time on 2 shared cores, 8 of it
+# Regenerate (36 runs, 11-14 min of run wall time on 2 cores, three quarters of it
 # the finest mesh; README.md):
 #   nice -n 19 impact study demos/studies/perforation_ballistic.yaml
 #   /usr/bin/python3 demos/studies/perforation_fit.py demos/studies/perforation_ballistic
