@@ -42,10 +42,11 @@ void init_batch(Model& m, ElementBatch& b, double rho, std::vector<double>& mass
   // reads it before its update (the bulk viscosity, compute_internal_forces).
   b.wave_speed.assign(pts, materials::reference_wave_speed(m.materials[b.material]));
   b.state.assign(pts * materials::state_size(m.materials[b.material]), 0.0);
-  const int hg = b.points > 1 ? 0
-                              : (b.type == ElementType::hex8    ? 12
-                                 : b.type == ElementType::quad4 ? 2
-                                                                : 0);
+  // The stiffness form's generalised hourglass forces, the only state of the
+  // hourglass control: none for the viscous form (96 bytes a hex8 saved on
+  // the default element: tests/bench/README.md, "Memory").
+  const bool stiffness = b.points == 1 && b.hourglass.model == HourglassDef::Model::stiffness;
+  const int hg = stiffness ? hourglass_state_size(b.type) : 0;
   b.hg_force.assign(static_cast<std::size_t>(n) * hg, 0.0);
   b.dt_element.assign(n, 0.0);
   if (b.points > 1)

@@ -34,6 +34,12 @@ inline int nodes_per_element(ElementType t) {
   }
   return 0;
 }
+// The stiffness hourglass form's generalised forces per one-point element
+// (Flanagan & Belytschko 1981: 4 modes x 3 components for hex8, 1 x 2 for
+// quad4); the simplices have no hourglass modes.
+inline int hourglass_state_size(ElementType t) {
+  return t == ElementType::hex8 ? 12 : t == ElementType::quad4 ? 2 : 0;
+}
 inline const char* element_name(ElementType t) {
   switch (t) {
     case ElementType::hex8:

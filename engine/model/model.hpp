@@ -381,8 +381,10 @@ struct Model {
 
   // Node -> corner CSR for the deterministic gather: the corners (global slot
   // ids) of node i are corner_of_node[node_corner_start[i] .. [i+1]).
+  // 32-bit slot ids: a model has fewer than 2^31 corners (build_model
+  // refuses more), and 4 bytes a corner instead of 8 is 32 bytes a hex8.
   std::vector<int> node_corner_start;
-  std::vector<std::size_t> corner_of_node;
+  std::vector<std::uint32_t> corner_of_node;
   std::vector<Vec3> corner_f_int, corner_f_hg;  // one slot per element corner
 
   int element_count() const;

@@ -334,6 +334,12 @@ Model build_model(const SceneDef& def) {
     b.corner_offset = corners;
     corners += b.conn.size();
   }
+  // node_corner_start counts corners in an int and corner_of_node holds them
+  // in 32 bits: about 268 million hex8 in one process.
+  if (corners > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw SceneError(def.bodies.front().where,
+                     "the model has " + std::to_string(corners) +
+                         " element corners, more than one process holds (2^31 - 1)");
   m.node_corner_start.assign(nodes + 1, 0);
   for (const auto& b : m.batches)
     for (int c : b.conn) ++m.node_corner_start[c + 1];
@@ -342,7 +348,7 @@ Model build_model(const SceneDef& def) {
   std::vector<int> fill(m.node_corner_start.begin(), m.node_corner_start.end() - 1);
   for (const auto& b : m.batches)
     for (std::size_t k = 0; k < b.conn.size(); ++k)
-      m.corner_of_node[fill[b.conn[k]]++] = b.corner_offset + k;
+      m.corner_of_node[fill[b.conn[k]]++] = static_cast<std::uint32_t>(b.corner_offset + k);
   parallel_assign(m.corner_f_int, corners, Vec3(Vec3::Zero()));
   parallel_assign(m.corner_f_hg, corners, Vec3(Vec3::Zero()));
 

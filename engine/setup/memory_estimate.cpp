@@ -13,16 +13,20 @@
 
 namespace impact {
 
-double element_bytes(ElementType type, int points) {
+double element_bytes(ElementType type, int points, bool stiffness_hourglass) {
+  // The measured figures of memory_estimate.hpp, less what 2026-12-21 took
+  // out (4-byte corner ids, 4 bytes a corner; the hourglass state only for
+  // the stiffness form, 12 doubles a hex8, 2 a quad4).
+  const double hg = stiffness_hourglass && points == 1 ? 8.0 * hourglass_state_size(type) : 0.0;
   switch (type) {
     case ElementType::hex8:
-      return points == 8 ? 2370 : 930;
+      return (points == 8 ? 2370 - 32 : 930 - 32 - 96) + hg;
     case ElementType::tet4:
-      return 500;
+      return 500 - 16;
     case ElementType::quad4:
-      return 470;
+      return 470 - 16 - 16 + hg;
     case ElementType::tri3:
-      return 390;
+      return 390 - 12;
   }
   return 930;
 }
@@ -30,7 +34,7 @@ double element_bytes(ElementType type, int points) {
 double model_bytes(const Model& m) {
   double bytes = kNodeBytes * m.state.size();
   for (const ElementBatch& b : m.batches) {
-    bytes += b.size() * element_bytes(b.type, b.points);
+    bytes += b.size() * element_bytes(b.type, b.points, !b.hg_force.empty());
     // Erosion's arrays (ElementBatch::alive, damage, damage_strain).
     bytes += static_cast<double>(b.alive.size() + sizeof(double) * (b.damage.size() + b.damage_strain.size()));
   }
@@ -112,7 +116,9 @@ void check_model_memory(const SceneDef& def, const std::vector<Mesh>& meshes) {
     } else {
       continue;  // a .msh: its reader checks its counts against its size
     }
-    e.bytes = kNodeBytes * e.nodes + element_bytes(type, points) * e.elements;
+    e.bytes = kNodeBytes * e.nodes +
+              element_bytes(type, points, bd.hourglass.model == HourglassDef::Model::stiffness) *
+                  e.elements;
     // A file's reader holds a second copy (MeshFile: points, tags, blocks).
     if (!bd.mesh.file.empty()) e.bytes += 32 * e.nodes + (4.0 * npe + 8) * e.elements;
     e.what = count_text(e.elements) + " " + bd.element +

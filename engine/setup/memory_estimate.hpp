@@ -21,8 +21,9 @@ namespace impact {
 // quad4 470, tri3 390 (corner slots, reference geometry, the points'
 // stress and state). A contact pair reserves one ContactPoint per node of
 // its bodies (run/simulation.cpp). Measured peaks of other sizes agree to
-// within 5%.
-double element_bytes(ElementType type, int points);
+// within 5%. Since 2026-12-21 less the 32-bit corner ids and, but for the
+// stiffness hourglass form, its state (memory_estimate.cpp).
+double element_bytes(ElementType type, int points, bool stiffness_hourglass);
 inline constexpr double kNodeBytes = 540;
 // The same for a built model (what `impact check` prints).
 double model_bytes(const Model& m);

@@ -1,7 +1,7 @@
-# bad input: a 1200^3 box (2.7 TiB by the estimate) (issue 14, defect 3)
+# bad input: a 1200^3 box (2.5 TiB by the estimate) (issue 14, defect 3)
 # line: 18
 # key: bodies.0.mesh
-# message: the model needs about 2.73 TiB (this body: 1728000000 hex8 elements and 1732323601 nodes, 2.31 TiB), more than this machine's memory
+# message: the model needs about 2.53 TiB (this body: 1728000000 hex8 elements and 1732323601 nodes, 2.11 TiB), more than this machine's memory
 end_time: 1.0e-6
 time_step:
   cfl: 0.9

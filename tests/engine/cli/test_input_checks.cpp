@@ -177,12 +177,12 @@ std::string box_of(int n) {
 // The 440^3 box: refused at the mesh key from its cells, before
 // any allocation (well under a second), with the estimate and this
 // machine's memory. The estimate: 440^3 = 85 184 000 hex8 and 441^3 =
-// 85 766 121 nodes at 930 and 540 bytes (memory_estimate.hpp) are 117 GiB,
+// 85 766 121 nodes at 802 and 540 bytes (memory_estimate.hpp) are 107 GiB,
 // plus a ContactPoint per node for the bar-wall pair. Before the fix the
 // box passed the size check and was generated (about 45 GB: the allocation
 // failed, or the kernel killed the process).
 TEST(CliMemory, BoxLargerThanMemoryRefusedAtLoad) {
-  const double body = 540.0 * 85766121 + 930.0 * 85184000;
+  const double body = kNodeBytes * 85766121 + element_bytes(ElementType::hex8, 1, false) * 85184000;
   const double total = body + static_cast<double>(sizeof(ContactPoint)) * 85766121;
   if (machine_memory_bytes() >= total) GTEST_SKIP() << "this machine holds 440^3 hex8";
   BadRun b;
@@ -195,14 +195,15 @@ TEST(CliMemory, BoxLargerThanMemoryRefusedAtLoad) {
                           " (this body: 85184000 hex8 elements and 85766121 nodes, " +
                           memory_text(body) + "), more than this machine's memory (" +
                           memory_text(machine_memory_bytes()) + "); give fewer cells");
-  EXPECT_EQ(memory_text(body), "117 GiB");
+  EXPECT_EQ(memory_text(body), "107 GiB");
 }
 
-// 1200^3 (1.7e9 hex8, 2.7 TiB by the estimate): refused on any machine.
+// 1200^3 (1.7e9 hex8, 2.5 TiB by the estimate): refused on any machine.
 TEST(CliMemory, BoxOfTerabytesRefusedAnywhere) {
   const double nodes = 1201.0 * 1201 * 1201, elements = 1200.0 * 1200 * 1200;
   const double total =
-      540 * nodes + 930 * elements + static_cast<double>(sizeof(ContactPoint)) * nodes;
+      kNodeBytes * nodes + element_bytes(ElementType::hex8, 1, false) * elements +
+      static_cast<double>(sizeof(ContactPoint)) * nodes;
   BadRun b;
   run_bad(b, box_of(1200));
   EXPECT_BAD_INPUT(b, "bodies.0.mesh: the model needs about " + memory_text(total) +
@@ -278,7 +279,7 @@ TEST(CliMemory, EstimateAgreesWithThePeakOfARun) {
   const double base = peak_bytes(dir, no_contact);
   const double peak =
       peak_bytes(dir, replaced(no_contact, "cells: [1, 1, 4]", "cells: [64, 64, 64]")) - base;
-  const double estimate = 540.0 * 274625 + 930.0 * 262144;
+  const double estimate = kNodeBytes * 274625 + element_bytes(ElementType::hex8, 1, false) * 262144;
   EXPECT_NEAR(peak / estimate, 1.0, 0.15) << "peak " << peak << " B, estimate " << estimate << " B";
 }
 
