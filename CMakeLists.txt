@@ -27,6 +27,13 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLega
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)         # CLI11::CLI11 (2.1), the command line
 find_package(nlohmann_json 3 REQUIRED)      # nlohmann_json::nlohmann_json (3.11), summary.json
+# METIS 5.1 (libmetis-dev: a header and a library, no CMake package), the
+# partition of a model between MPI ranks (engine/ranks/).
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+add_library(METIS::metis UNKNOWN IMPORTED)
+set_target_properties(METIS::metis PROPERTIES IMPORTED_LOCATION ${METIS_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${METIS_INCLUDE_DIR})
 
 add_subdirectory(materials)
 add_subdirectory(broadphase)

@@ -1,6 +1,6 @@
 # cli/: the command line (`impact run | check | study`) and main.
 add_library(impact_cli STATIC cli.cpp)
-target_link_libraries(impact_cli PUBLIC impact_study impact_run impact_setup impact_scene TBB::tbb
+target_link_libraries(impact_cli PUBLIC impact_study impact_run impact_setup impact_ranks impact_scene TBB::tbb
   PRIVATE CLI11::CLI11 impact_warnings)
 
 # `impact run --plot` carries demos/plot_history.py inside the binary.

@@ -11,15 +11,19 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <memory>
 #include <new>
+#include <optional>
+#include <stdexcept>
 #include <sstream>
 
 #include "output/frame_writer.hpp"
+#include "ranks/partition.hpp"
 #include "plot_script.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -66,6 +70,7 @@ struct UsageError : std::invalid_argument {
 struct Args {
   std::string command, scene, out, resume;
   int threads = 0;
+  int ranks = 0;  // check --ranks N: print the partition between N ranks
   bool quiet = false, plot = false;
   std::vector<std::string> sets;
   std::string help;  // not empty: print it and exit 0 (--help anywhere)
@@ -175,6 +180,12 @@ Args parse(const std::vector<std::string>& argv) {
 
   scene(check, "SCENE", "the scene file (YAML, SCENE.md)");
   threads(check, "use N worker threads for the calibration steps\n(default: all cores)");
+  check->add_option("--ranks", a.ranks,
+                    "also print how the model divides between N MPI ranks\n"
+                    "(METIS: elements, shared nodes, imbalance, bytes a step)")
+      ->type_name("N")
+      ->check(whole_number_at_least_one())
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sets(check);
   check->footer("exit status: 0 valid, 2 bad input or usage");
 
@@ -499,9 +510,29 @@ int study_command(const Args& a, std::ostream& err) {
   return run_study(study, options, err).exit_code;
 }
 
+// The number of processes an MPI launcher started this one among: Open
+// MPI's mpirun sets OMPI_COMM_WORLD_SIZE, MPICH's and Intel MPI's Hydra
+// PMI_SIZE; 1 when neither is set.
+int launcher_processes() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* v = std::getenv(name)) {
+      int n = 0;
+      const auto [ptr, ec] = std::from_chars(v, v + std::strlen(v), n);
+      if (ec == std::errc() && n > 1) return n;
+    }
+  return 1;
+}
+
 // The command of a parsed command line (cli_main catches what escapes it).
 int run_command(const Args& a, std::ostream& out, std::ostream& err) {
   if (a.command == "study") return study_command(a, err);
+  if (const int n = launcher_processes(); a.command == "run" && n > 1) {
+    err << "impact: started as one of " << n
+        << " MPI processes, but this impact is built without MPI: each would run the whole "
+           "scene into the same outputs; run it as one process (impact run SCENE); nothing "
+           "written\n";
+    return 2;
+  }
   const int threads = a.threads > 0 ? a.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::unique_ptr<Simulation> sim;
@@ -542,7 +573,17 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
     return 2;
   }
   if (a.command == "check") {
+    std::optional<Partition> partition;
+    if (a.ranks > 0) {
+      try {
+        partition = partition_model(sim->model(), a.ranks);
+      } catch (const std::invalid_argument& e) {
+        err << "impact: --ranks " << a.ranks << ": " << e.what() << "\n";
+        return 2;
+      }
+    }
     describe(*sim, out);
+    if (partition) out << describe_partition(*partition);
     return 0;
   }
   if (const std::string n = frames_notice(*sim); !n.empty() && !a.quiet)

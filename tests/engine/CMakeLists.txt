@@ -21,6 +21,7 @@ impact_add_test(test_checkpoint run/test_checkpoint.cpp impact_engine nlohmann_j
 impact_add_test(test_cli cli/test_cli.cpp impact_engine)
 target_compile_definitions(test_cli PRIVATE IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 impact_add_test(test_exact_sum model/test_exact_sum.cpp impact_model)
+impact_add_test(test_partition ranks/test_partition.cpp impact_engine)
 impact_add_test(test_analytic_surface geometry/test_analytic_surface.cpp impact_setup)
 impact_add_test(test_boundary_conditions step/test_boundary_conditions.cpp impact_engine)
 impact_add_test(test_prescribe_motion step/test_prescribe_motion.cpp impact_engine)

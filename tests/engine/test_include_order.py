@@ -22,7 +22,8 @@ DIRECT = {
     "run": ["step", "output"],
     "setup": ["elements", "mesh", "model"],
     "study": ["run", "setup"],
-    "cli": ["study", "run", "setup"],
+    "ranks": ["model"],
+    "cli": ["study", "run", "setup", "ranks"],
 }
 
 
