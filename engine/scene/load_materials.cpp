@@ -16,7 +16,7 @@ struct ModelKeys {
   Names keys;
 };
 const std::vector<ModelKeys> kModelKeys{
-    {"elastic", {"model", "density", "young", "poisson", "erosion"}},
+    {"elastic", {"model", "density", "young", "poisson", "formulation", "erosion"}},
     {"linear_elastic", {"model", "density", "young", "poisson", "erosion"}},
     {"neo_hookean", {"model", "density", "young", "poisson", "erosion"}},
     {"mooney_rivlin", {"model", "density", "c10", "c01", "bulk", "erosion"}},
@@ -215,8 +215,9 @@ void SceneReader::read_materials(const Value& v) {
       mat.erosion_where = x->where();
       mat.erosion_min_time_step = er.get("min_time_step").in(ranges::kErosionStep);
     }
-    // formulation (j2_plasticity, johnson_cook; README.md, contract
-    // additions): finite_strain (default) or hypoelastic, materials/plasticity.hpp.
+    // formulation (j2_plasticity, johnson_cook, elastic; README.md, contract
+    // additions): finite_strain (default) or hypoelastic, materials/plasticity.hpp
+    // (elastic: engine/setup/materials.cpp).
     if (auto x = m.find("formulation")) {
       mat.formulation = x->choice("formulation", {"finite_strain", "hypoelastic"});
       if (mat.formulation == "hypoelastic" && mat.eos)

@@ -1,4 +1,5 @@
 // The materials and element families a scene names, as the engine runs them.
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -12,6 +13,16 @@ materials::Material make_material(const MaterialDef& d) {
     // the indices aligned and is never evaluated (rigid batches compute no
     // stress: compute_internal_forces skips them).
     if (d.model == "rigid") return materials::Elastic({d.density, 1.0, 0.0});
+    // elastic with formulation hypoelastic (a contract addition, README.md):
+    // the Jaumann-rate update of the plasticity models (Hughes & Winget
+    // 1980, materials/plasticity.hpp) with a yield stress no trial stress
+    // reaches, so it never returns: linear elasticity in the objective rate
+    // form, without Hencky's eigen-decomposition and logarithms (what
+    // OpenRadioss and LS-DYNA run for an elastic solid by default).
+    if (d.model == "elastic" && d.formulation == "hypoelastic")
+      return materials::J2Plasticity({d.density, d.young, d.poisson,
+                                      std::numeric_limits<double>::max(), 0.0, std::nullopt,
+                                      materials::PlasticFormulation::hypoelastic});
     if (d.model == "elastic") return materials::Elastic({d.density, d.young, d.poisson});
     if (d.model == "linear_elastic")
       return materials::LinearElastic({d.density, d.young, d.poisson});

@@ -116,5 +116,26 @@ TEST(BarImpact, Tri3PlaneStrain) {
   check_bar(run_bar(with_element(kBar2d, "element: quad4", "element: tri3").c_str(), 1, 1e-4));
 }
 
+// `elastic` with `formulation: hypoelastic` (engine/setup/materials.cpp:
+// the Jaumann-rate update of the plasticity models with a yield stress no
+// trial stress reaches): the same closed forms, and the Hencky run's
+// figures within the strain v / c = 2e-3, the order at which the rate form
+// and Hencky's logarithmic strain differ in their stress measures (measured:
+// rebound 1.00019, contact stress 0.99903); the contact's duration within
+// one step (8.9e-8 s here: it is counted in steps; measured 39.26 against
+// 39.18 us, the hypoelastic one nearer 2L/c = 39.28).
+TEST(BarImpact, Hex8HypoelasticMatchesHencky) {
+  const BarResult hencky = run_bar(kBar3d, 2, 1e-4);
+  const std::string hypo_yaml =
+      with_element(kBar3d, "poisson: 0.0}", "poisson: 0.0, formulation: hypoelastic}");
+  const BarResult hypo = run_bar(hypo_yaml.c_str(), 2, 1e-4);
+  check_bar(hypo);
+  const double strain = 10.0 / std::sqrt(70e9 / 2700);
+  const double step = 0.9 * (0.1 / 200) / std::sqrt(70e9 / 2700);  // cfl 0.9 of L / c
+  EXPECT_NEAR(hypo.rebound / hencky.rebound, 1.0, strain);
+  EXPECT_NEAR(hypo.mid_stress / hencky.mid_stress, 1.0, strain);
+  EXPECT_NEAR(hypo.t_last - hypo.t_first, hencky.t_last - hencky.t_first, step);
+}
+
 }  // namespace
 }  // namespace impact

@@ -382,13 +382,20 @@ TEST_F(SceneLoader, AKeyOfAnotherModelIsNamedAsSuch) {
 }
 
 // formulation: finite_strain (default) | hypoelastic on the two plastic
-// models (README.md, contract additions); hypoelastic with an eos refused.
+// models and on elastic (README.md, contract additions); hypoelastic with
+// an eos refused; linear_elastic has no formulation.
 TEST_F(SceneLoader, FormulationReadsItsTwoValuesAndRefusesOthers) {
   EXPECT_EQ(load_scene(write(with_material(kJ2))).materials.at(0).formulation, "finite_strain");
   const std::string hypo = "    formulation: hypoelastic\n";
   EXPECT_EQ(load_scene(write(with_material(kJ2 + hypo))).materials.at(0).formulation,
             "hypoelastic");
   EXPECT_EQ(load_scene(write(with_material(kJohnsonCook + hypo))).materials.at(0).formulation,
+            "hypoelastic");
+  EXPECT_EQ(load_scene(write(with_material("  steel:\n    model: elastic\n    density: 7800\n"
+                                           "    young: 210.0e9\n    poisson: 0.3\n" +
+                                           hypo)))
+                .materials.at(0)
+                .formulation,
             "hypoelastic");
   const std::string bad = with_material(kJ2 + "    formulation: lagrangian\n");
   EXPECT_ERROR(error_of(bad), at(line_with(bad, "formulation:")) + "materials.steel.formulation: ",
