@@ -6,8 +6,8 @@
 # through the thickness, out to r = 15 mm, graded to the clamp at 250 mm);
 # the projectile 60 x 160 quad4 in both (its nodes must be the contact's
 # first pass: README, "Engine problems"). Measured ballistic limit 184.5 m/s.
-# Regenerate (18 runs, 48 min of run wall time on 2 shared cores: 61-99 s a
-# run at 0.5 mm, 149-287 s at 0.25 mm; README.md):
+# Regenerate (18 runs, 30-48 min of run wall time on 2 cores: 44-102 s a
+# run at 0.5 mm, 97-158 s at 0.25 mm on 2026-12-21; README.md):
 #   nice -n 19 impact study demos/studies/perforation_borvik.yaml
 #   /usr/bin/python3 demos/studies/perforation_fit.py demos/studies/perforation_borvik \
 #       --thickness 0.012 --mesh bodies.0.mesh.file --speed bodies.1.initial_velocity.1 --reference 184.5
