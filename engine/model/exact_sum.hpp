@@ -57,15 +57,12 @@ class ExactSum {
     const auto d0 = static_cast<std::int64_t>(v & kMask);
     const auto d1 = static_cast<std::int64_t>((v >> 32) & kMask);
     const auto d2 = static_cast<std::int64_t>(v >> 64);
-    if (bits >> 63) {
-      digit_[k] -= d0;
-      digit_[k + 1] -= d1;
-      digit_[k + 2] -= d2;
-    } else {
-      digit_[k] += d0;
-      digit_[k + 1] += d1;
-      digit_[k + 2] += d2;
-    }
+    // The sign without a branch (terms of either sign in any order would
+    // mispredict): (d ^ s) - s is d for s = 0 and -d for s = -1.
+    const auto sign = -static_cast<std::int64_t>(bits >> 63);
+    digit_[k] += (d0 ^ sign) - sign;
+    digit_[k + 1] += (d1 ^ sign) - sign;
+    digit_[k + 2] += (d2 ^ sign) - sign;
     if (++adds_ == kCarryEvery) normalise();
   }
 
@@ -82,6 +79,10 @@ class ExactSum {
 
   ExactSum& operator+=(double x) {
     add(x);
+    return *this;
+  }
+  ExactSum& operator-=(double x) {
+    add(-x);  // exact: a double's negative is a double
     return *this;
   }
   ExactSum& operator+=(const ExactSum& o) {
