@@ -1,7 +1,7 @@
 # bad input: failure on an elastic material (issue 16)
 # line: 14
 # key: materials.steel.failure
-# message: not a key of model 'elastic' (it is a key of j2_plasticity, johnson_cook; elastic takes: density, young, poisson, erosion)
+# message: not a key of model 'elastic' (it is a key of j2_plasticity, johnson_cook; elastic takes: density, young, poisson, formulation, erosion)
 end_time: 1.0e-6
 materials:
   al:

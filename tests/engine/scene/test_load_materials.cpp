@@ -361,7 +361,7 @@ TEST_F(SceneLoader, AKeyOfAnotherModelIsNamedAsSuch) {
   EXPECT_ERROR(error_of(elastic_yield),
                at(line_with(elastic_yield, "yield")) + "materials.steel.yield: ",
                "not a key of model 'elastic' (it is a key of j2_plasticity; elastic takes: "
-               "density, young, poisson, erosion)");
+               "density, young, poisson, formulation, erosion)");
   const std::string ogden_young = with_material(replaced(kOgden, "bulk: 2.0e9", "young: 1.0e6"));
   EXPECT_ERROR(error_of(ogden_young),
                at(line_with(ogden_young, "young")) + "materials.steel.young: ",
