@@ -34,6 +34,14 @@ find_library(METIS_LIBRARY metis REQUIRED)
 add_library(METIS::metis UNKNOWN IMPORTED)
 set_target_properties(METIS::metis PROPERTIES IMPORTED_LOCATION ${METIS_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${METIS_INCLUDE_DIR})
+# MPI (Debian's Open MPI: libopenmpi-dev, openmpi-bin), the distributed run
+# of issue 17: its parts build where MPI is found (engine/ranks/README.md).
+find_package(MPI COMPONENTS CXX)
+option(IMPACT_MPI "Build the MPI parts (engine/ranks, the mpiexec tests)" ${MPI_CXX_FOUND})
+if(IMPACT_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "IMPACT_MPI is ON but find_package(MPI) found no MPI for C++ "
+                      "(Debian: apt-get install libopenmpi-dev openmpi-bin)")
+endif()
 
 add_subdirectory(materials)
 add_subdirectory(broadphase)

@@ -78,3 +78,19 @@ add_dependencies(test_input_checks impact)
 # The longest under the sanitizers first (ctest -j starts by COST): 20-25 s
 # each there, test_reliability had started last.
 set_tests_properties(test_run test_reliability test_erosion PROPERTIES COST 200)
+# ranks/ over real MPI ranks (IMPACT_MPI): mpiexec -n 2 and -n 3, with
+# --oversubscribe (two cores here) and Open MPI's leave to run as root
+# (CI runs as root). Its own main: MPI_Init around GoogleTest.
+if(IMPACT_MPI)
+  add_executable(test_halo_exchange_mpi ranks/test_halo_exchange_mpi.cpp)
+  target_link_libraries(test_halo_exchange_mpi PRIVATE impact_ranks_mpi impact_engine GTest::gtest
+                        impact_warnings)
+  target_include_directories(test_halo_exchange_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(n 2 3)
+    add_test(NAME test_halo_exchange_mpi_${n}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe ${MPIEXEC_PREFLAGS}
+              $<TARGET_FILE:test_halo_exchange_mpi> ${MPIEXEC_POSTFLAGS})
+    set_tests_properties(test_halo_exchange_mpi_${n} PROPERTIES LABELS mpi PROCESSORS ${n}
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()

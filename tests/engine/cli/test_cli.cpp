@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -454,6 +455,42 @@ TEST(CliCheck, DescribesBarAndWritesNothing) {
       std::regex_search(r.out, m, std::regex(R"(wall time\s+at least about ([0-9.eE+-]+) s)")))
       << r.out;
   EXPECT_GT(std::stod(m[1]), 0.0);
+}
+
+// check --ranks N (issue 17, engine/ranks/): the bar's 100 hex8 in a row
+// divide between two ranks at one cross-section, the 2 x 2 nodes of one
+// plane shared, 50 elements each (METIS balances within its 1.03, and a
+// path's best cut is one plane); its corners there: each rank receives the
+// other's 4 corner forces at those nodes, 8 x 48 bytes a step. More ranks
+// than elements: exit 2, named.
+TEST(CliCheck, RanksPrintsThePartition) {
+  const Outcome r = cli({"check", kBarScene, "--ranks", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("ranks      2 (METIS"), std::string::npos) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(rank 0: (\d+) elements)"))) << r.out;
+  const long e0 = std::stol(m[1]);
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(rank 1: (\d+) elements)"))) << r.out;
+  EXPECT_EQ(e0 + std::stol(m[1]), 100);
+  EXPECT_NEAR(e0, 50, 1.5);  // METIS's 3% of the mean, rounded to whole elements
+  EXPECT_NE(r.out.find("shared nodes 4, faces cut 1,"), std::string::npos) << r.out;
+  const Outcome bad = cli({"check", kBarScene, "--ranks", "101"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--ranks 101: 101 ranks for 100 elements"), std::string::npos) << bad.err;
+}
+
+// impact run started by an MPI launcher (here its variable alone) in a
+// build without MPI: refused before it reads the scene, nothing written.
+TEST(CliCheck, RunUnderAnMpiLauncherIsRefused) {
+  TempDir dir;
+  ::setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
+  const Outcome r = cli({"run", kBarScene, "--out", (dir.path() / "out").string(), "--quiet"});
+  ::unsetenv("OMPI_COMM_WORLD_SIZE");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("started as one of 2 MPI processes, but this impact is built without MPI"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 // check on the shock demo names the eos and prints the EOS's own
