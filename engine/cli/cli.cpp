@@ -273,6 +273,7 @@ void describe(Simulation& sim, std::ostream& out) {
     // The model's own dilatational speed at F = I (with an eos, its bulk
     // modulus rho0 c0^2 instead of Hencky's); m.materials is in scene order.
     out << "  " << md.name << ": " << md.model;
+    if (md.formulation == "hypoelastic") out << " (hypoelastic update)";
     if (md.eos)
       out << " with eos " << md.eos->model << " (c0 " << fmt(md.eos->c0) << " m/s, s "
           << fmt(md.eos->s) << ", gamma0 " << fmt(md.eos->gamma0) << ")";

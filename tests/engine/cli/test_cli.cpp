@@ -479,6 +479,15 @@ TEST(CliCheck, RanksPrintsThePartition) {
   EXPECT_NE(bad.err.find("--ranks 101: 101 ranks for 100 elements"), std::string::npos) << bad.err;
 }
 
+// A material's hypoelastic update is named (engine/setup/materials.cpp).
+TEST(CliCheck, NamesTheHypoelasticUpdate) {
+  const Outcome r =
+      cli({"check", kBarScene, "--set", "materials.aluminium.formulation=hypoelastic"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("aluminium: elastic (hypoelastic update), density 2700"), std::string::npos)
+      << r.out;
+}
+
 // impact run started by an MPI launcher (here its variable alone) in a
 // build without MPI: refused before it reads the scene, nothing written.
 TEST(CliCheck, RunUnderAnMpiLauncherIsRefused) {
