@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""What dividing a model between MPI ranks would cost (issue 17: "a
+projection of strong scaling to 16, 64 and 256 ranks from the measured
+per-element cost and the partition's halo sizes"), from `impact check
+SCENE --ranks N` (engine/ranks/: METIS partitions of the mesh itself, so
+the imbalance and the halo are exact), on the 3D Taylor bar of issue 12 and
+a 1M-element box.
+
+    tests/bench/bench_partition.py [--binary build/release/engine/impact]
+        [--ranks 2,16,64,256] [--cells 100]
+
+Per scene and rank count it prints the largest rank's cost per cycle (the
+elements' measured costs, tests/bench/README.md), the imbalance, the shared
+nodes, the largest rank's bytes received a step, and a projected step time
+and speed-up over one rank:
+    t(N) = max_r cost_r + max_r bytes_r / B + 2 k L
+with the network figures ASSUMED, not measured: B = 10 GB/s, L = 2 us a
+message, k = 6 neighbour ranks (a 3D partition's faces) each way. Contact
+and the node stages are left out (the element pass is most of a step on
+these scenes). Not a ctest test: it prints, it does not pass or fail.
+"""
+import argparse
+import os
+import re
+import subprocess
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TAYLOR = os.path.join(HERE, "..", "..", "demos", "taylor_bar", "taylor_3d.yaml")
+BOX = """title: {n} hex8 box (bench_partition.py)
+dimension: 3d
+end_time: 1.0e-8
+materials:
+  steel: {{model: j2_plasticity, density: 7800, young: 200.0e9, poisson: 0.3, yield: 300.0e6, hardening: 1.0e9}}
+bodies:
+  - name: block
+    type: deformable
+    material: steel
+    mesh: {{generate: box, size: [0.1, 0.1, 0.1], cells: [{c}, {c}, {c}]}}
+    element: hex8
+output:
+  frames: 0
+"""
+BANDWIDTH = 10e9  # bytes/s, assumed
+LATENCY = 2e-6    # s a message, assumed
+NEIGHBOURS = 6    # ranks each way, assumed
+
+
+def partition(binary, scene, ranks, sets):
+    cmd = [binary, "check", scene, "--ranks", str(ranks), "--threads", "2"]
+    for s in sets:
+        cmd += ["--set", s]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    rows = re.findall(r"rank \d+: (\d+) elements \(([0-9.e+]+) us a cycle\), .*receives (\d+) corner", out)
+    shared = int(re.search(r"shared nodes (\d+)", out).group(1))
+    imbalance = float(re.search(r"imbalance ([0-9.]+)", out).group(1))
+    cost = max(float(r[1]) for r in rows) * 1e-6
+    received = max(int(r[2]) for r in rows) * 48
+    total = sum(float(r[1]) for r in rows) * 1e-6
+    return cost, total, imbalance, shared, received
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--binary", default=os.path.join("build", "release", "engine", "impact"))
+    ap.add_argument("--ranks", default="2,16,64,256")
+    ap.add_argument("--cells", type=int, default=100)
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        box = os.path.join(tmp, "box.yaml")
+        with open(box, "w") as f:
+            f.write(BOX.format(n=a.cells ** 3, c=a.cells))
+        scenes = [("Taylor bar, 15,552 hex8", TAYLOR,
+                   ["bodies.0.mesh.cells.axial=81", "output.frames=0"]),
+                  ("box, %d hex8" % a.cells ** 3, box, [])]
+        print("| scene | ranks | largest rank (us a cycle) | imbalance | shared nodes | "
+              "largest rank receives (KiB a step) | projected step (us) | speed-up |")
+        print("|---|---|---|---|---|---|---|---|")
+        for name, scene, sets in scenes:
+            one = None
+            for n in [int(x) for x in a.ranks.split(",")]:
+                cost, total, imbalance, shared, received = partition(a.binary, scene, n, sets)
+                one = total if one is None else one
+                t = cost + received / BANDWIDTH + 2 * NEIGHBOURS * LATENCY
+                print("| %s | %d | %.4g | %.3f | %d | %.1f | %.1f | %.1f |" %
+                      (name, n, cost * 1e6, imbalance, shared, received / 1024, t * 1e6,
+                       one / t), flush=True)
+    print("network ASSUMED: %.0f GB/s, %.0f us a message, %d neighbours each way"
+          % (BANDWIDTH / 1e9, LATENCY * 1e6, NEIGHBOURS))
+
+
+if __name__ == "__main__":
+    main()
