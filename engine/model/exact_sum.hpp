@@ -33,7 +33,6 @@ namespace impact {
 class ExactSum {
   __extension__ typedef unsigned __int128 U128;  // GCC and Clang: 128-bit integers
 
-
  public:
   void add(double x) {
     const auto bits = std::bit_cast<std::uint64_t>(x);

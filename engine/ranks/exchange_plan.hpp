@@ -25,8 +25,8 @@ namespace impact {
 
 struct ExchangePlan {
   int rank = 0;
-  std::vector<char> holds;       // per global node: 1 if an element of this rank touches it
-  std::vector<int> held_nodes;   // those nodes, increasing
+  std::vector<char> holds;      // per global node: 1 if an element of this rank touches it
+  std::vector<int> held_nodes;  // those nodes, increasing
   // Per other rank q (index q; empty for q == rank): the corner slots (ids
   // into Model::corner_f_int / corner_f_hg) of q's elements at nodes this
   // rank holds, increasing; q's send_slots[rank] is the same list.

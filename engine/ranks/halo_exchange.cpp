@@ -4,7 +4,7 @@
 namespace impact {
 
 namespace {
-constexpr int kTag = 17;           // the number: corner slots
+constexpr int kTag = 17;            // the number: corner slots
 constexpr int kDoublesPerSlot = 6;  // f_int and f_hg, three components each
 }  // namespace
 
@@ -21,8 +21,8 @@ void exchange_corner_slots(MPI_Comm comm, const ExchangePlan& plan, std::vector<
     if (!in.empty()) {
       buf.recv[q].resize(in.size() * kDoublesPerSlot);
       buf.requests.emplace_back();
-      MPI_Irecv(buf.recv[q].data(), static_cast<int>(buf.recv[q].size()), MPI_DOUBLE, q, kTag,
-                comm, &buf.requests.back());
+      MPI_Irecv(buf.recv[q].data(), static_cast<int>(buf.recv[q].size()), MPI_DOUBLE, q, kTag, comm,
+                &buf.requests.back());
     }
   }
   for (int q = 0; q < ranks; ++q) {

@@ -72,7 +72,8 @@ Elements collect(const Model& m) {
             element_cost_us(b.type, b.points));
   }
   for (const RodBatch& r : m.rods)
-    for (int e = 0; e < r.size(); ++e, ++el.global_count) add(&r.conn[2 * e], 2, 1, kRodElementCostUs);
+    for (int e = 0; e < r.size(); ++e, ++el.global_count)
+      add(&r.conn[2 * e], 2, 1, kRodElementCostUs);
   return el;
 }
 
@@ -145,11 +146,12 @@ Partition partition_model(const Model& m, int ranks) {
     options[METIS_OPTION_SEED] = 1;  // the same partition every time
     options[METIS_OPTION_NUMBERING] = 0;
     std::vector<idx_t> out(n, 0);
-    const int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(),
-                                           nullptr, nullptr, &nparts, nullptr, nullptr, options,
-                                           &objval, out.data());
+    const int status =
+        METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
+                            nullptr, &nparts, nullptr, nullptr, options, &objval, out.data());
     if (status != METIS_OK)
-      throw std::runtime_error("METIS_PartGraphKway failed (status " + std::to_string(status) + ")");
+      throw std::runtime_error("METIS_PartGraphKway failed (status " + std::to_string(status) +
+                               ")");
     for (int e = 0; e < n; ++e) part[e] = static_cast<int>(out[e]);
     p.cut_faces = static_cast<long>(objval);
   }
@@ -209,7 +211,8 @@ std::string describe_partition(const Partition& p) {
     std::snprintf(b, sizeof b,
                   "  rank %d: %ld elements (%.4g us a cycle), %ld nodes (%ld owned, %ld shared), "
                   "receives %ld corner forces a step\n",
-                  r, q.elements, q.cost, q.nodes, q.owned_nodes, q.shared_nodes, q.corners_received);
+                  r, q.elements, q.cost, q.nodes, q.owned_nodes, q.shared_nodes,
+                  q.corners_received);
     s += b;
   }
   std::snprintf(b, sizeof b,

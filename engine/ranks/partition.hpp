@@ -19,10 +19,10 @@ namespace impact {
 
 struct RankShare {
   long elements = 0;
-  double cost = 0;        // the weights' sum, us per cycle on one thread (the weights below)
-  long nodes = 0;         // nodes its elements touch (owned and halo)
-  long owned_nodes = 0;   // of those, the ones it owns (the lowest rank that holds a node)
-  long shared_nodes = 0;  // of those, the ones another rank holds too
+  double cost = 0;            // the weights' sum, us per cycle on one thread (the weights below)
+  long nodes = 0;             // nodes its elements touch (owned and halo)
+  long owned_nodes = 0;       // of those, the ones it owns (the lowest rank that holds a node)
+  long shared_nodes = 0;      // of those, the ones another rank holds too
   long corners_received = 0;  // other ranks' element corners at its shared nodes, each step
 };
 

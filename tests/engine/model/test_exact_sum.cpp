@@ -1,7 +1,5 @@
 // ExactSum (model/exact_sum.hpp): exact, so the same bits for any order and
 // any split into partial sums, and rounded once to nearest.
-#include "model/exact_sum.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +9,8 @@
 #include <limits>
 #include <random>
 #include <vector>
+
+#include "model/exact_sum.hpp"
 
 namespace impact {
 namespace {
@@ -57,9 +57,9 @@ TEST(ExactSum, TwoTermsRoundAsIeeeAddition) {
     const double b = std::ldexp(mant(rng), std::max(-1074, e - gap(rng))) * (rng() & 1 ? 1 : -1);
     ASSERT_EQ(bits(exact({a, b})), bits(a + b)) << a << " + " << b;
   }
-  const double u = std::ldexp(1.0, -53);  // half an ulp of 1
-  EXPECT_EQ(exact({1.0, u}), 1.0);                               // tie: to even
-  EXPECT_EQ(exact({1.0 + 2 * u, u}), 1.0 + 4 * u);               // tie: to even (up)
+  const double u = std::ldexp(1.0, -53);                           // half an ulp of 1
+  EXPECT_EQ(exact({1.0, u}), 1.0);                                 // tie: to even
+  EXPECT_EQ(exact({1.0 + 2 * u, u}), 1.0 + 4 * u);                 // tie: to even (up)
   EXPECT_EQ(exact({1.0, u, std::ldexp(1.0, -200)}), 1.0 + 2 * u);  // above the tie
   EXPECT_EQ(exact({1.0, u, -std::ldexp(1.0, -200)}), 1.0);         // below it
 }

@@ -22,7 +22,8 @@ namespace impact::test {
 inline Model distorted_box(std::array<int, 3> cells, const std::string& element = "hex8") {
   SceneDef s = block_scene(Dimension::three_d, Vec3(0.1, 0.08, 0.06), cells);
   s.bodies[0].element = element;
-  if (element != "hex8") s.bodies[0].hourglass.model = HourglassDef::Model::none;  // none to control
+  if (element != "hex8")
+    s.bodies[0].hourglass.model = HourglassDef::Model::none;  // none to control
   Model m = build_model(s);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -68,8 +69,10 @@ inline long gather_mismatches(const Model& m, const std::vector<Vec3>& fi,
       gh += fh[m.corner_of_node[k]];
     }
     for (int c = 0; c < 3; ++c)
-      bad += (std::bit_cast<std::uint64_t>(gi[c]) != std::bit_cast<std::uint64_t>(m.state.f_int[i][c])) +
-             (std::bit_cast<std::uint64_t>(gh[c]) != std::bit_cast<std::uint64_t>(m.state.f_hg[i][c]));
+      bad +=
+          (std::bit_cast<std::uint64_t>(gi[c]) !=
+           std::bit_cast<std::uint64_t>(m.state.f_int[i][c])) +
+          (std::bit_cast<std::uint64_t>(gh[c]) != std::bit_cast<std::uint64_t>(m.state.f_hg[i][c]));
   }
   return bad;
 }

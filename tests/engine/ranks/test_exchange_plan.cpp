@@ -4,10 +4,9 @@
 // are simulated in one process: each keeps only its own elements' slots
 // (the rest NaN, so a slot the plan forgot shows), then copies in what the
 // others send.
-#include "ranks/exchange_plan.hpp"
-
 #include <gtest/gtest.h>
 
+#include "ranks/exchange_plan.hpp"
 #include "ranks_test_support.hpp"
 
 namespace impact {

@@ -1,8 +1,6 @@
 // partition_model (ranks/partition.hpp): every element on one rank, the
 // shares and the exchange counted as the definitions say (recounted here
 // from element_rank alone), the same partition every time.
-#include "ranks/partition.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ranks/partition.hpp"
 #include "setup/build_model.hpp"
 #include "test_support.hpp"
 
