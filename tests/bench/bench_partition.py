@@ -25,22 +25,12 @@ import re
 import subprocess
 import tempfile
 
+# The same j2 hex8 box as the memory benchmark (its floor is a surface: not
+# divided), written without its contact pair.
+from bench_memory import SCENE as BOX
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TAYLOR = os.path.join(HERE, "..", "..", "demos", "taylor_bar", "taylor_3d.yaml")
-BOX = """title: {n} hex8 box (bench_partition.py)
-dimension: 3d
-end_time: 1.0e-8
-materials:
-  steel: {{model: j2_plasticity, density: 7800, young: 200.0e9, poisson: 0.3, yield: 300.0e6, hardening: 1.0e9}}
-bodies:
-  - name: block
-    type: deformable
-    material: steel
-    mesh: {{generate: box, size: [0.1, 0.1, 0.1], cells: [{c}, {c}, {c}]}}
-    element: hex8
-output:
-  frames: 0
-"""
 BANDWIDTH = 10e9  # bytes/s, assumed
 LATENCY = 2e-6    # s a message, assumed
 NEIGHBOURS = 6    # ranks each way, assumed
@@ -69,7 +59,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         box = os.path.join(tmp, "box.yaml")
         with open(box, "w") as f:
-            f.write(BOX.format(n=a.cells ** 3, c=a.cells))
+            f.write(BOX.format(n=a.cells ** 3, c=a.cells, contacts=""))
         scenes = [("Taylor bar, 15,552 hex8", TAYLOR,
                    ["bodies.0.mesh.cells.axial=81", "output.frames=0"]),
                   ("box, %d hex8" % a.cells ** 3, box, [])]
