@@ -36,7 +36,8 @@ struct ExchangePlan {
   double bytes_received() const;
 };
 
-// One plan per rank, from the partition of the same model.
-std::vector<ExchangePlan> exchange_plans(const Model& m, const Partition& p);
+// The plan of one rank, from the partition of the same model: each rank
+// computes its own (O(nodes + corners), no per-rank arrays).
+ExchangePlan exchange_plan(const Model& m, const Partition& p, int rank);
 
 }  // namespace impact

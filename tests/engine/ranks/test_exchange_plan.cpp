@@ -1,4 +1,4 @@
-// exchange_plans (ranks/exchange_plan.hpp): a rank that has its own
+// exchange_plan (ranks/exchange_plan.hpp): a rank that has its own
 // elements' corner slots and receives the slots its plan lists gathers, at
 // every node it holds, the one-process nodal forces bit for bit. The ranks
 // are simulated in one process: each keeps only its own elements' slots
@@ -14,8 +14,8 @@ namespace {
 
 void expect_plans_reproduce_the_gather(const Model& m, int ranks) {
   const Partition p = partition_model(m, ranks);
-  const std::vector<ExchangePlan> plans = exchange_plans(m, p);
-  ASSERT_EQ(static_cast<int>(plans.size()), ranks);
+  std::vector<ExchangePlan> plans;
+  for (int r = 0; r < ranks; ++r) plans.push_back(exchange_plan(m, p, r));
   long received = 0;
   for (const ExchangePlan& plan : plans) {
     const int r = plan.rank;
@@ -56,7 +56,7 @@ TEST(ExchangePlan, TetsAndFullyIntegratedHexes) {
 TEST(ExchangePlan, WithoutTheExchangeTheSharedNodesDiffer) {
   const Model m = test::distorted_box({12, 10, 8});
   const Partition p = partition_model(m, 2);
-  const ExchangePlan plan = exchange_plans(m, p)[0];
+  const ExchangePlan plan = exchange_plan(m, p, 0);
   std::vector<Vec3> fi, fh;
   test::own_slots(m, p, 0, fi, fh);
   EXPECT_EQ(test::gather_mismatches(m, fi, fh, plan.held_nodes), 6 * p.share[0].shared_nodes);

@@ -21,7 +21,7 @@ TEST(HaloExchangeMpi, GatherIsTheOneProcessSumBitwise) {
   ASSERT_GE(size, 2) << "run under mpiexec -n 2 or more";
   const Model m = test::distorted_box({12, 10, 8});
   const Partition p = partition_model(m, size);
-  const ExchangePlan plan = exchange_plans(m, p)[rank];
+  const ExchangePlan plan = exchange_plan(m, p, rank);
   std::vector<Vec3> fi, fh;
   test::own_slots(m, p, rank, fi, fh);
   HaloBuffers buf;
