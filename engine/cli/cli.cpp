@@ -24,6 +24,9 @@
 
 #include "output/frame_writer.hpp"
 #include "ranks/partition.hpp"
+#ifdef IMPACT_MPI
+#include "ranks/rank_run.hpp"
+#endif
 #include "plot_script.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -524,16 +527,14 @@ int launcher_processes() {
   return 1;
 }
 
-// The command of a parsed command line (cli_main catches what escapes it).
-int run_command(const Args& a, std::ostream& out, std::ostream& err) {
-  if (a.command == "study") return study_command(a, err);
-  if (const int n = launcher_processes(); a.command == "run" && n > 1) {
-    err << "impact: started as one of " << n
-        << " MPI processes, but this impact is built without MPI: each would run the whole "
-           "scene into the same outputs; run it as one process (impact run SCENE); nothing "
-           "written\n";
-    return 2;
-  }
+// `impact run` or `check` of a parsed command line; on_ranks: this process
+// is one of an MPI run's ranks (issue 17), which runs its share.
+int run_scene(const Args& a, std::ostream& out, std::ostream& err, bool on_ranks) {
+#ifdef IMPACT_MPI
+  std::unique_ptr<MpiCoupling> coupling;  // outlives sim, which uses it
+#else
+  (void)on_ranks;
+#endif
   const int threads = a.threads > 0 ? a.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::unique_ptr<Simulation> sim;
@@ -548,7 +549,12 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
       err << "impact: --threads " << a.threads << ": " << opts.threads
           << " used (the cores available to this process)\n";
     opts.interrupt = &g_signal;
-    sim = std::make_unique<Simulation>(build_model(def), opts);
+#ifdef IMPACT_MPI
+    if (on_ranks)
+      sim = rank_simulation(build_model(def), opts, coupling);
+    else
+#endif
+      sim = std::make_unique<Simulation>(build_model(def), opts);
     if (!a.resume.empty()) {
       if (!a.out.empty() && a.out != a.resume) {
         err << "impact: --resume " << a.resume << " continues the outputs in " << a.resume
@@ -627,6 +633,38 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
           << " s, beside the steps)\n";
   }
   return 0;
+}
+
+// The command of a parsed command line (cli_main catches what escapes it).
+int run_command(const Args& a, std::ostream& out, std::ostream& err) {
+  if (a.command == "study") return study_command(a, err);
+  const int launched = launcher_processes();
+  if (a.command != "run" || launched == 1) return run_scene(a, out, err, false);
+#ifdef IMPACT_MPI
+  if (!a.resume.empty()) {
+    err << "impact: --resume under mpirun: checkpoints are not yet written per rank; resume as "
+           "one process (impact run --resume DIR); nothing written\n";
+    return 2;
+  }
+  // `mpirun -np N impact run` (issue 17): this process runs one rank's
+  // share; rank 0 alone writes and reports.
+  const MpiSession mpi;
+  if (mpi.size() != launched) {
+    // Each process would run the whole scene into the same outputs.
+    err << "impact: started as one of " << launched << " MPI processes, but MPI counts "
+        << mpi.size() << ": the launcher is not of the MPI this impact is built with (Open MPI's "
+        << "mpirun or mpiexec); nothing written\n";
+    return 2;
+  }
+  std::ostringstream quiet_out, quiet_err;
+  return mpi.rank() == 0 ? run_scene(a, out, err, true) : run_scene(a, quiet_out, quiet_err, true);
+#else
+  err << "impact: started as one of " << launched
+      << " MPI processes, but this impact is built without MPI: each would run the whole "
+         "scene into the same outputs; run it as one process (impact run SCENE); nothing "
+         "written\n";
+  return 2;
+#endif
 }
 
 }  // namespace

@@ -305,6 +305,7 @@ ElementCheck compute_internal_forces(Model& m, double dt_prev, ElementWorkspace&
       }
     }
   }
+  if (ws.before_gather) ws.before_gather(m);
   // Gather: each node sums its corners in the fixed CSR order.
   const int nn = m.state.size();
   {

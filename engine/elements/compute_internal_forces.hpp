@@ -4,6 +4,7 @@
 // tri3 in simplex_kernels.cpp, hex8_full in hex8_full.cpp).
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -28,6 +29,11 @@ struct ChunkResult {
 // nothing once running): one result per chunk of a batch.
 struct ElementWorkspace {
   std::vector<kernel::ChunkResult> chunks;
+  // A model that is one MPI rank's share (issue 17): called between the
+  // element pass and the gather, to receive the other ranks' corner slots
+  // at the nodes it holds (RankCoupling::exchange_corners). Empty: one
+  // process.
+  std::function<void(Model&)> before_gather;
 };
 
 // Which build of the one-point hex8 kernel runs (hex8_lanes.hpp): the

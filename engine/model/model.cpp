@@ -21,6 +21,17 @@ int Model::element_count() const {
   return n;
 }
 
+double initial_kinetic_energy(const Model& m) {
+  double e0 = 0;
+  for (int i = 0; i < m.state.size(); ++i)
+    if (m.rigid_of_node[i] < 0) e0 += 0.5 * m.state.mass[i] * m.state.v[i].squaredNorm();
+  for (const RigidBody& rb : m.rigid)  // its own mass and inertia (account_energy.cpp)
+    e0 += rb.kinetic_energy(rb.velocity, rb.omega);
+  for (int r = 0; r < m.rod_nodes.size(); ++r)  // rods' spin (step/account_energy.cpp)
+    e0 += 0.5 * m.rod_nodes.omega[r].dot(m.rod_nodes.L[r]);
+  return e0;
+}
+
 int Model::body_index(const std::string& name) const {
   for (int i = 0; i < static_cast<int>(bodies.size()); ++i)
     if (bodies[i].name == name) return i;

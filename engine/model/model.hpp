@@ -403,4 +403,9 @@ struct Model {
   }
 };
 
+// E_0: the kinetic energy of the initial velocities (nodes in order, then
+// the free rigid bodies and the rods' spin), the balance's start
+// (Simulation).
+double initial_kinetic_energy(const Model& m);
+
 }  // namespace impact

@@ -228,24 +228,33 @@ void OutputWriter::open_history(const Model& m) {
   history_bytes_ = header.size();
 }
 
-void OutputWriter::write(const StepView& sim, bool final) {
-  const double t = sim.times().t;
+std::pair<bool, bool> OutputWriter::due(double t, bool final) const {
   // A row is due at every multiple of the interval (the first step at or
   // past it), a frame at k T / (N - 1); both at t = 0 (N = 1: only the end).
   const double slack = 1e-9 * end_time_;
+  const bool row = final || t + slack >= rows_ * interval_;
+  bool frame = false;
+  if (frames_total_ > 0) {
+    const double next =
+        frames_total_ == 1 ? end_time_ : end_time_ * frames_written_ / (frames_total_ - 1);
+    frame = frames_written_ < frames_total_ && (final || t + slack >= next);
+  }
+  return {row, frame};
+}
+
+void OutputWriter::write(const StepView& sim, bool final) {
+  const double t = sim.times().t;
+  const double slack = 1e-9 * end_time_;
+  const auto [row, frame_due] = due(t, final);
   wrote_row_ = wrote_frame_ = false;
-  if (final || t + slack >= rows_ * interval_) {
+  if (row) {
     history_row(sim);
     while (rows_ * interval_ <= t + slack) ++rows_;
     wrote_row_ = true;
   }
-  if (frames_total_ > 0) {
-    const double next =
-        frames_total_ == 1 ? end_time_ : end_time_ * frames_written_ / (frames_total_ - 1);
-    if (frames_written_ < frames_total_ && (final || t + slack >= next)) {
-      frame(sim);
-      wrote_frame_ = true;
-    }
+  if (frame_due) {
+    frame(sim);
+    wrote_frame_ = true;
   }
   if (!quiet_) progress(sim);
 }
@@ -647,6 +656,7 @@ std::string summary_json(const Model& m, const RunResult& r) {
   j["elements"] = elements;
   j["nodes"] = m.state.size();
   j["threads"] = r.threads;
+  if (r.ranks > 1) j["ranks"] = r.ranks;  // threads per rank, then (issue 17)
   j["us_per_element_cycle"] = us;
   j["energy_error"] = r.energies.error;
   j["max_abs_energy_error"] = r.energies.max_abs_error;

@@ -7,6 +7,7 @@
 #include <future>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/checkpoint_io.hpp"
@@ -66,6 +67,8 @@ class OutputWriter {
   // at the end), and the progress line. Every write is checked: a row, a
   // frame or a .pvd that cannot be written throws OutputError.
   void write(const StepView& sim, bool final);
+  // Whether write(sim, final) at time t writes a history row, a frame.
+  std::pair<bool, bool> due(double t, bool final) const;
   // After write(sim, false) at an interrupted run's last step: the row and
   // the frame at t^n that write() did not just write (a frame only while
   // the run has frames left to write).

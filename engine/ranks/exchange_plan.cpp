@@ -11,6 +11,15 @@ double ExchangePlan::bytes_received() const {
   return 2.0 * sizeof(Vec3) * slots;
 }
 
+std::vector<SlotLink> slot_links(const ExchangePlan& plan) {
+  std::vector<SlotLink> links;
+  for (int q = 0; q < static_cast<int>(plan.recv_slots.size()); ++q) {
+    if (q == plan.rank || (plan.recv_slots[q].empty() && plan.send_slots[q].empty())) continue;
+    links.push_back({q, plan.send_slots[q], plan.recv_slots[q]});
+  }
+  return links;
+}
+
 ExchangePlan exchange_plan(const Model& m, const Partition& p, int rank) {
   const int nn = m.state.size();
   const int ranks = p.ranks;

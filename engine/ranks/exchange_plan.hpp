@@ -36,6 +36,17 @@ struct ExchangePlan {
   double bytes_received() const;
 };
 
+// What a rank exchanges with one other: the slots it sends and those it
+// receives into (ids into the corner arrays of its model), in increasing
+// global slot order, so that one side's send list and the other side's
+// receive list name the same slots in the same order.
+struct SlotLink {
+  int rank = 0;
+  std::vector<std::uint32_t> send, recv;
+};
+// The plan's links, one per rank it exchanges with (the whole model's slot ids).
+std::vector<SlotLink> slot_links(const ExchangePlan& plan);
+
 // The plan of one rank, from the partition of the same model: each rank
 // computes its own (O(nodes + corners), no per-rank arrays).
 ExchangePlan exchange_plan(const Model& m, const Partition& p, int rank);

@@ -4,6 +4,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -37,7 +38,10 @@ Simulation::Simulation(Model model, RunOptions options)
       options_(std::move(options)),
       body_search_(model_),
       rod_search_(model_) {
+  if (RankCoupling* rc = options_.ranks)
+    element_workspace_.before_gather = [rc](Model& m) { rc->exchange_corners(m); };
   check_ = compute_internal_forces(model_, 0.0, element_workspace_);
+  if (options_.ranks) options_.ranks->reduce_check(check_);
   forces_ready_ = true;
   const std::size_t nb = model_.bodies.size();
   energies_.body_kinetic.assign(nb, 0.0);
@@ -136,14 +140,9 @@ Simulation::Simulation(Model model, RunOptions options)
                                fmt(ts.max_steps) + "; raise time_step.max_steps to run it");
     }
   }
-  double e0 = 0;
-  for (int i = 0; i < model_.state.size(); ++i)
-    if (model_.rigid_of_node[i] < 0)
-      e0 += 0.5 * model_.state.mass[i] * model_.state.v[i].squaredNorm();
-  for (const RigidBody& rb : model_.rigid)  // its own mass and inertia (account_energy.cpp)
-    e0 += rb.kinetic_energy(rb.velocity, rb.omega);
-  for (int r = 0; r < model_.rod_nodes.size(); ++r)  // rods' spin (step/account_energy.cpp)
-    e0 += 0.5 * model_.rod_nodes.omega[r].dot(model_.rod_nodes.L[r]);
+  // One rank's share: the whole model's, in its order.
+  const double e0 =
+      options_.ranks ? options_.ranks->initial_energy() : initial_kinetic_energy(model_);
   energies_.initial = e0;
   energies_.scale = e0;
   result_.dt_min = std::numeric_limits<double>::infinity();
@@ -234,6 +233,19 @@ Vec3 Simulation::velocity_at_n(int i) const {
   return impact::velocity_at_n(model_.state, times_, i);
 }
 
+int Simulation::first_non_finite_node() const {
+  const auto& s = model_.state;
+  const ParallelRegion timed;  // model/parallel_region.hpp
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<int>(0, s.size(), 4096), std::numeric_limits<int>::max(),
+      [&](const tbb::blocked_range<int>& r, int acc) {
+        for (int i = r.begin(); i < r.end() && i < acc; ++i)
+          if (!s.x[i].allFinite() || !s.v[i].allFinite()) return i;
+        return acc;
+      },
+      [](int a, int b) { return std::min(a, b); });
+}
+
 bool Simulation::check_stability(std::string& why) {
   const StepTimes& st = times_;
   // The diagnostic's prefix, formed only when the run stops (the step
@@ -244,23 +256,18 @@ bool Simulation::check_stability(std::string& why) {
           " inverted (volume " + fmt(check_.inverted_volume) + ")";
     return false;
   }
-  const auto& s = model_.state;
-  const int bad = [&] {
-    const ParallelRegion timed;  // model/parallel_region.hpp
-    return tbb::parallel_deterministic_reduce(
-        tbb::blocked_range<int>(0, s.size(), 4096), std::numeric_limits<int>::max(),
-        [&](const tbb::blocked_range<int>& r, int acc) {
-          for (int i = r.begin(); i < r.end() && i < acc; ++i)
-            if (!s.x[i].allFinite() || !s.v[i].allFinite()) return i;
-          return acc;
-        },
-        [](int a, int b) { return std::min(a, b); });
-  }();
-  if (bad != std::numeric_limits<int>::max()) {
+  if (options_.ranks) {
+    if (flags_.bad_node != INT_MAX) {
+      const auto [b, node] = options_.ranks->body_node(flags_.bad_node);
+      why = at() + "node " + std::to_string(node) + " of body '" + model_.bodies[b].name +
+            "' has a non-finite " + (flags_.bad_position ? "position" : "velocity");
+      return false;
+    }
+  } else if (const int bad = first_non_finite_node(); bad != std::numeric_limits<int>::max()) {
     const int b = model_.info.body[bad];
     why = at() + "node " + std::to_string(bad - model_.bodies[b].first_node) + " of body '" +
           model_.bodies[b].name + "' has a non-finite " +
-          (s.x[bad].allFinite() ? "velocity" : "position");
+          (model_.state.x[bad].allFinite() ? "velocity" : "position");
     return false;
   }
   // Infinite: no deformable element (rigid bodies only, the fixed step).
@@ -344,6 +351,7 @@ bool Simulation::step() {
   if (!forces_ready_) {
     const double dt_min = check_.dt_min;
     check_ = compute_internal_forces(model_, st.dt_prev, element_workspace_);
+    if (options_.ranks) options_.ranks->reduce_check(check_);
     if (check_.eroded > 0) erode();
     // Every element has eroded: what is left are free masses; the last
     // step is kept.
@@ -365,10 +373,36 @@ bool Simulation::step() {
   rod_search_.detect(model_, st, contacts_);
   lap(3);
   contact_stats_ = solve_contacts(model_, st, contacts_, contact_workspace_);
+  const bool final = st.t >= model_.def.end_time * (1 - 1e-12);
+  // A signal asked the run to stop: this step's outputs are its last.
+  int signal = options_.interrupt ? static_cast<int>(*options_.interrupt) : 0;
+  lap(4);
+  if (RankCoupling* rc = options_.ranks) {
+    // One rank's share: what every rank must agree on travels with the
+    // energies (run/rank_coupling.hpp).
+    flags_ = RankStepFlags{};
+    if (const int bad = first_non_finite_node(); bad != std::numeric_limits<int>::max()) {
+      flags_.bad_node = rc->global_node_id(bad);
+      flags_.bad_position = !model_.state.x[bad].allFinite();
+    }
+    flags_.signal = signal;
+    flags_.sweeps = contact_stats_.sweeps;
+    flags_.unconverged = !contact_stats_.converged;
+    if (writer_) {
+      const auto [row, frame] = writer_->due(st.t, final);
+      flags_.row_due = row;
+      flags_.frame_due = frame;
+    }
+    rc->sum_energies(model_, st, energy_sums_, flags_);
+    signal = flags_.signal;
+    contact_stats_.sweeps = flags_.sweeps;
+    contact_stats_.converged = !flags_.unconverged;
+    account_energy(model_, st, energies_, &energy_sums_);
+  } else {
+    account_energy(model_, st, energies_);
+  }
   if (!contact_stats_.converged) ++result_.contact_unconverged_steps;
   result_.contact_max_sweeps = std::max(result_.contact_max_sweeps, contact_stats_.sweeps);
-  lap(4);
-  account_energy(model_, st, energies_);
   lap(5);
 
   std::string why;
@@ -381,14 +415,21 @@ bool Simulation::step() {
   }
   result_.dt_min = std::min(result_.dt_min, st.dt_next);
   result_.dt_max = std::max(result_.dt_max, st.dt_next);
-  const bool final = st.t >= model_.def.end_time * (1 - 1e-12);
-  // A signal asked the run to stop: this step's outputs are its last.
-  const int signal = options_.interrupt ? static_cast<int>(*options_.interrupt) : 0;
   // Outputs are written here, before the positions advance, so that every
   // output of a step is at the one time level t^n (positions, v^n, energies).
   // Interrupted: the outputs due now, then the row and frame of t^n if they
   // were not due (the checkpoint keeps the counters without those).
-  const StepView view{model_, times_, energies_};
+  // One rank's share: rank 0 writes from the whole model, into which every
+  // rank's nodes are gathered when an output is due (an interrupted run
+  // writes a row and a frame).
+  if (options_.ranks && (flags_.row_due || flags_.frame_due || signal != 0))
+    options_.ranks->gather_outputs(model_, contacts_, contact_workspace_.impulses,
+                                   st.dt_n > 0 ? st.dt_n : st.dt_next,
+                                   flags_.frame_due || signal != 0);
+  const Model& written = options_.ranks && options_.ranks->output_model()
+                             ? *options_.ranks->output_model()
+                             : model_;
+  const StepView view{written, times_, energies_};
   std::unique_ptr<OutputWriter::Counters> stop_counters;
   if (writer_ && signal != 0 && !final) {
     writer_->write(view, false);
@@ -498,22 +539,42 @@ RunResult Simulation::run() {
     result_.diagnostic = e.what();
     result_.exit_code = 4;
   };
+  // One rank's share of a model: rank 0 alone writes, from the whole model.
+  RankCoupling* const rc = options_.ranks;
+  bool abort_ranks = false;
   try {
-    if (options_.write) {
+    const Model* whole = rc ? rc->output_model() : &model_;
+    if (options_.write && whole) {
       writer_ = resume_
-                    ? std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet, *resume_)
-                    : std::make_unique<OutputWriter>(model_, output_dir(), options_.quiet);
-      writer_->open_history(model_);
+                    ? std::make_unique<OutputWriter>(*whole, output_dir(), options_.quiet, *resume_)
+                    : std::make_unique<OutputWriter>(*whole, output_dir(), options_.quiet);
+      writer_->open_history(*whole);
     }
-    while (step()) {
-    }
-    if (writer_) writer_->flush();  // the last frame on disk, or its error
   } catch (const OutputError& e) {
     output_failed(e);
+  }
+  // The ranks step together or not at all.
+  if (rc && !rc->all(result_.exit_code == 0) && result_.exit_code == 0) {
+    result_.status = "output_failed";
+    result_.diagnostic = "rank 0 could not open the outputs";
+    result_.exit_code = 4;
+  }
+  if (result_.exit_code == 0) {
+    try {
+      while (step()) {
+      }
+      if (writer_) writer_->flush();  // the last frame on disk, or its error
+    } catch (const OutputError& e) {
+      output_failed(e);
+      // Rank 0 stopped mid-run, the other ranks wait for it in the step:
+      // once its summary is written, the MPI run ends (MPI_Abort).
+      abort_ranks = rc != nullptr;
+    }
   }
   result_.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result_.energies = energies_;
   result_.threads = options_.threads;
+  result_.ranks = options_.ranks ? options_.ranks->ranks() : 1;
   if (!std::isfinite(result_.dt_min)) result_.dt_min = 0;
   if (writer_) {
     writer_->finish_progress();
@@ -524,12 +585,13 @@ RunResult Simulation::run() {
     }
     result_.profile.frame_thread_seconds = writer_->frame_thread_seconds();
     try {
-      writer_->summary(model_, result_);
+      writer_->summary(rc ? *rc->output_model() : model_, result_);
       result_.summary_written = true;
     } catch (const OutputError& e) {
       if (result_.exit_code != 4) output_failed(e);
     }
   }
+  if (abort_ranks) rc->abort(result_.exit_code);
   return result_;
 }
 

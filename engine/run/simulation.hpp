@@ -16,6 +16,7 @@
 #include "model/model.hpp"
 #include "model/step_types.hpp"
 #include "output/write_outputs.hpp"
+#include "run/rank_coupling.hpp"
 #include "step/stages.hpp"
 
 namespace impact {
@@ -30,6 +31,11 @@ struct RunOptions {
   // history row and a frame), with status "interrupted" and exit code
   // 128 + the signal. Null: never interrupted.
   const volatile std::sig_atomic_t* interrupt = nullptr;
+  // The model is one MPI rank's share of a scene (issue 17): the other
+  // ranks are reached through this (run/rank_coupling.hpp), which outlives
+  // the Simulation. Only rank 0 writes outputs, from the coupling's output
+  // model. Null: one process.
+  RankCoupling* ranks = nullptr;
 };
 
 class Simulation {
@@ -78,6 +84,9 @@ class Simulation {
   double choose_step() const;
   void interrupted(int signal);  // status interrupted, exit code 128 + signal
   bool check_stability(std::string& why);
+  // The first node (lowest id) whose position or velocity is not finite;
+  // INT_MAX when none.
+  int first_non_finite_node() const;
   // Throws SceneError when two meshed bodies of a contact pair overlap at
   // t = 0 (issue 14).
   void refuse_initial_overlaps();
@@ -110,6 +119,8 @@ class Simulation {
   RodContactSearch rod_search_;
   ContactWorkspace contact_workspace_;  // the contact stages' buffers, kept across steps
   ContactStats contact_stats_;
+  RankStepFlags flags_;                   // one rank's share: what all ranks agreed this step
+  std::vector<EnergySums> energy_sums_;   // one rank's share: the bodies' sums over all ranks
   double dt_initial_ = 0;
   double penalty_k_over_m_ = 0;  // largest k_i / m_i of the penalty pairs' nodes
   bool forces_ready_ = false;

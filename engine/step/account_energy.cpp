@@ -16,75 +16,40 @@
 // for penalty springs ringing at omega dt ~ 1.8 that were stable
 // (test_penalty). An unstable run still shows as a growing energy_error.
 //
-// Sums run over fixed node blocks per body, in order: the same result for any
-// thread count.
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+// Sums run over fixed node leaves per body, in order (energy_terms.hpp): the
+// same result for any thread count and any division between MPI ranks.
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "model/parallel_region.hpp"
+#include "step/energy_terms.hpp"
 #include "step/stages.hpp"
 
 namespace impact {
 namespace {
 
-// kinetic, internal, hourglass, external, contact work, friction, surface work
-using Sums = std::array<double, 7>;
+using Sums = EnergySums;
 
-Sums body_sums(const Model& m, const StepTimes& st, int first, int count) {
-  const auto& s = m.state;
-  const double h = st.dt_prev;
-  const ParallelRegion timed;  // model/parallel_region.hpp
-  return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<int>(first, first + count, 2048), Sums{},
-      [&](const tbb::blocked_range<int>& r, Sums acc) {
-        for (int i = r.begin(); i < r.end(); ++i) {
-          const Vec3 dx = h * s.v_old[i];
-          acc[1] += 0.5 * dx.dot(s.f_int_old[i] + s.f_int[i]);
-          acc[2] += 0.5 * dx.dot(s.f_hg_old[i] + s.f_hg[i]);
-          acc[3] += 0.5 * dx.dot(s.f_ext_old[i] + s.f_ext[i]);
-          // Contact: the work taken out of the body, on the displacement
-          // relative to the surface; the surface's own motion does external work.
-          const Vec3 fn = s.fc_normal_old[i] + s.fc_normal[i];
-          const Vec3 ft = s.fc_tangent_old[i] + s.fc_tangent[i];
-          if (h == 0 && (s.fc_normal[i].squaredNorm() + s.fc_tangent[i].squaredNorm() > 0)) {
-            // t = 0: no step behind to measure work on. An impulse P at t^0
-            // is an instantaneous impact (a body placed touching a surface
-            // while moving into it): it takes -P . (u^- + u^+) / 2 with u^-
-            // the initial and u^+ the new velocity relative to the surface
-            // (DESIGN.md). A node merely held (u^- = u^+ = 0) gives nothing.
-            const Vec3 mean_u = 0.5 * (s.v_old[i] + s.v[i]) - s.fc_surface_velocity[i];
-            acc[4] -= st.dt_n * s.fc_normal[i].dot(mean_u);
-            acc[5] -= st.dt_n * s.fc_tangent[i].dot(mean_u);
-            acc[6] += st.dt_n * (s.fc_normal[i] + s.fc_tangent[i]).dot(s.fc_surface_velocity[i]);
-          } else if (fn.squaredNorm() + ft.squaredNorm() > 0) {
-            const Vec3 dw = 0.5 * h * (s.fc_surface_velocity_old[i] + s.fc_surface_velocity[i]);
-            acc[4] -= 0.5 * (dx - dw).dot(fn);
-            acc[5] -= 0.5 * (dx - dw).dot(ft);
-            acc[6] += 0.5 * dw.dot(fn + ft);
-          }
-          // Kinetic energy at t^n in the product form of the half steps,
-          // 1/2 m v^{n-1/2} . v^{n+1/2}, as for the free rigid bodies
-          // (below): with the trapezoidal work it is what central
-          // difference conserves, impulses included; |v^n|^2 of the
-          // interpolated v^n would be m |dv|^2 / 8 high at an impulse dv.
-          // At t = 0 the initial velocity after the impulses of t^0.
-          if (h > 0) {
-            acc[0] += 0.5 * s.mass[i] * s.v_old[i].dot(s.v[i]);
-          } else {
-            const Vec3 vn = velocity_at_n(s, st, i);
-            acc[0] += 0.5 * s.mass[i] * vn.squaredNorm();
-          }
-        }
-        return acc;
-      },
-      [](Sums a, const Sums& b) {
-        for (std::size_t k = 0; k < a.size(); ++k) a[k] += b[k];
-        return a;
-      });
+// A body's nodes [first, first + count): its leaves in parallel, each in
+// node order, then the leaf sums left to right (energy_terms.hpp).
+Sums body_sums(const Model& m, const StepTimes& st, int first, int count,
+               std::vector<Sums>& leaves) {
+  const int n = (count + kEnergyLeaf - 1) / kEnergyLeaf;
+  leaves.resize(static_cast<std::size_t>(n));  // keeps its capacity
+  {
+    const ParallelRegion timed;  // model/parallel_region.hpp
+    tbb::parallel_for(0, n, [&](int k) {
+      const int i0 = first + k * kEnergyLeaf;
+      leaves[static_cast<std::size_t>(k)] =
+          leaf_energy_sum(m.state, st, i0, std::min(first + count, i0 + kEnergyLeaf));
+    });
+  }
+  Sums acc{};
+  for (const Sums& l : leaves) add_energy_terms(acc, l);
+  return acc;
 }
 
 // A rod's rotations (step/rod_rotations.cpp): the moments' work by the same
@@ -112,7 +77,8 @@ void rod_sums(const Model& m, const StepTimes& st, const RodBatch& b, Sums& acc)
 
 }  // namespace
 
-void account_energy(Model& m, const StepTimes& st, Energies& e) {
+void account_energy(Model& m, const StepTimes& st, Energies& e,
+                    const std::vector<EnergySums>* node_sums) {
   auto& s = m.state;
   const int nb = static_cast<int>(m.bodies.size());
   e.body_kinetic.resize(nb);
@@ -121,10 +87,15 @@ void account_energy(Model& m, const StepTimes& st, Energies& e) {
   // Contact terms accumulate in the (persistent) totals of Energies.
   double contact_work = e.contact_work, friction = e.friction;
   double surface_work = e.external - e.external_nodal;
+  // The leaf sums' buffer, kept from step to step (the step allocates
+  // nothing once running).
+  thread_local std::vector<Sums> leaves;
   for (int b = 0; b < nb; ++b) {
     const Body& body = m.bodies[b];
-    if (body.node_count == 0) continue;
-    Sums sm = body_sums(m, st, body.first_node, body.node_count);
+    // A surface has no nodes (a rank's share of a body may have none).
+    if (body.type == BodyType::surface) continue;
+    Sums sm = node_sums ? (*node_sums)[static_cast<std::size_t>(b)]
+                        : body_sums(m, st, body.first_node, body.node_count, leaves);
     for (const RigidBody& rb : m.rigid) {
       if (rb.body != b) continue;
       // A free rigid body's kinetic energy from its own mass and inertia

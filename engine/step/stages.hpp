@@ -9,6 +9,7 @@
 #include "elements/compute_internal_forces.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
+#include "step/energy_terms.hpp"
 
 namespace impact {
 
@@ -52,6 +53,10 @@ void advance_positions(Model& m, const StepTimes& st);
 // W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n) for internal,
 // hourglass and external forces; kinetic energy from v^n (a free rigid
 // body's: 1/2 M V^{n-1/2} . V^{n+1/2} + 1/2 omega^{n-1/2} . I omega^{n+1/2}).
-void account_energy(Model& m, const StepTimes& st, Energies& e);
+// node_sums: each body's sums of node_energy_terms (energy_terms.hpp) in
+// the one-process order, summed across MPI ranks (ranks/mpi_coupling.cpp);
+// null: summed here.
+void account_energy(Model& m, const StepTimes& st, Energies& e,
+                    const std::vector<EnergySums>* node_sums = nullptr);
 
 }  // namespace impact

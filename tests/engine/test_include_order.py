@@ -22,7 +22,7 @@ DIRECT = {
     "run": ["step", "output"],
     "setup": ["elements", "mesh", "model"],
     "study": ["run", "setup"],
-    "ranks": ["model"],
+    "ranks": ["run"],
     "cli": ["study", "run", "setup", "ranks"],
 }
 

@@ -488,17 +488,25 @@ TEST(CliCheck, NamesTheHypoelasticUpdate) {
       << r.out;
 }
 
-// impact run started by an MPI launcher (here its variable alone) in a
-// build without MPI: refused before it reads the scene, nothing written.
+// impact run started by an MPI launcher (here its variable alone): in a
+// build without MPI refused before it reads the scene; in one with MPI,
+// whose MPI then counts this process alone (a launcher of another MPI),
+// refused too. Nothing written: each process would run the whole scene
+// into the same outputs.
 TEST(CliCheck, RunUnderAnMpiLauncherIsRefused) {
   TempDir dir;
   ::setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
   const Outcome r = cli({"run", kBarScene, "--out", (dir.path() / "out").string(), "--quiet"});
   ::unsetenv("OMPI_COMM_WORLD_SIZE");
   EXPECT_EQ(r.code, 2);
+#ifdef IMPACT_MPI
+  EXPECT_NE(r.err.find("started as one of 2 MPI processes, but MPI counts 1"), std::string::npos)
+      << r.err;
+#else
   EXPECT_NE(r.err.find("started as one of 2 MPI processes, but this impact is built without MPI"),
             std::string::npos)
       << r.err;
+#endif
   EXPECT_TRUE(dir.entries().empty());
 }
 

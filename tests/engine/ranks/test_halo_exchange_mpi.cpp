@@ -25,7 +25,7 @@ TEST(HaloExchangeMpi, GatherIsTheOneProcessSumBitwise) {
   std::vector<Vec3> fi, fh;
   test::own_slots(m, p, rank, fi, fh);
   HaloBuffers buf;
-  exchange_corner_slots(MPI_COMM_WORLD, plan, fi, fh, buf);
+  exchange_corner_slots(MPI_COMM_WORLD, slot_links(plan), fi, fh, buf);
   long mismatches = test::gather_mismatches(m, fi, fh, plan.held_nodes), total = 0;
   MPI_Allreduce(&mismatches, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_EQ(total, 0);

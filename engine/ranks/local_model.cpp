@@ -1,0 +1,226 @@
+// local_model.hpp: one rank's share of a model.
+#include "ranks/local_model.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "model/model_arrays.hpp"
+#include "step/energy_terms.hpp"
+
+namespace impact {
+namespace {
+
+// v[k] for the k in `keep` (increasing), each item `width` entries wide.
+template <class T>
+void keep_items(std::vector<T>& v, const std::vector<int>& keep, std::size_t width) {
+  if (v.empty()) return;
+  std::vector<T> out;
+  out.reserve(keep.size() * width);
+  for (int k : keep)
+    for (std::size_t j = 0; j < width; ++j) out.push_back(v[static_cast<std::size_t>(k) * width + j]);
+  v = std::move(out);
+}
+
+// Node ids of the whole model to local ones (the nodes not held dropped).
+std::vector<int> to_local(const std::vector<int>& nodes, const std::vector<int>& local_of) {
+  std::vector<int> out;
+  for (int g : nodes)
+    if (local_of[g] >= 0) out.push_back(local_of[g]);
+  return out;
+}
+
+}  // namespace
+
+std::string ranks_unsupported(const Model& m) {
+  if (!m.rods.empty()) return "rods (element: rod)";
+  if (!m.rigid.empty()) return "free rigid bodies (type: rigid, motion: free)";
+  for (const ElementBatch& b : m.batches)
+    if (b.erodes()) return "erosion (a material with erosion)";
+  for (const ContactPair& c : m.contacts) {
+    if (c.penalty) return "penalty contact (contacts[].method: penalty)";
+    if (c.kind != ContactPair::Kind::surface)
+      return "contact between meshed bodies or with a ball (the contact '" + c.name + "')";
+  }
+  if (m.def.output.checkpoint_interval > 0) return "checkpoints (output.checkpoint_interval)";
+  return {};
+}
+
+LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
+  if (const std::string why = ranks_unsupported(whole); !why.empty())
+    throw std::invalid_argument("not yet divided between ranks: " + why);
+  const int nn = whole.state.size();
+  LocalModel lm;
+  lm.rank = rank;
+  lm.ranks = p.ranks;
+  // Owners: the lowest rank whose element touches a node; nodes of no
+  // divided element (a rigid body's, a free node's) are held by every rank
+  // and owned by rank 0.
+  std::vector<int> owner(nn, std::numeric_limits<int>::max());
+  std::vector<char> held(nn, 0);
+  {
+    int global = 0;
+    for (const ElementBatch& b : whole.batches)
+      for (int e = 0; e < b.size(); ++e, ++global) {
+        const int q = p.element_rank[global];
+        for (int k = 0; k < b.npe; ++k) {
+          const int g = b.conn[static_cast<std::size_t>(e) * b.npe + k];
+          if (q < 0) {
+            held[g] = 2;  // every rank
+          } else {
+            owner[g] = std::min(owner[g], q);
+            if (q == rank && held[g] == 0) held[g] = 1;
+          }
+        }
+      }
+  }
+  for (int g = 0; g < nn; ++g) {
+    if (held[g] == 2 || owner[g] == std::numeric_limits<int>::max()) {
+      held[g] = 1;
+      owner[g] = 0;
+    }
+  }
+  std::vector<int> local_of(nn, -1);
+  for (int g = 0; g < nn; ++g)
+    if (held[g]) {
+      local_of[g] = static_cast<int>(lm.global_node.size());
+      lm.global_node.push_back(g);
+      lm.owned.push_back(owner[g] == rank);
+    }
+  const int nl = static_cast<int>(lm.global_node.size());
+
+  Model& m = lm.model;
+  m.def = whole.def;
+  m.dimension = whole.dimension;
+  m.materials = whole.materials;
+  m.material_names = whole.material_names;
+  m.gravity = whole.gravity;
+  // Nodes: the whole arrays copied, then cut to the held ones.
+  m.state = whole.state;
+  for_each_nodal_array(m.state, [&](auto& a, const char*) { keep_items(a, lm.global_node, 1); });
+  keep_items(m.state.mass, lm.global_node, 1);
+  keep_items(m.state.inv_mass, lm.global_node, 1);
+  m.info = whole.info;
+  keep_items(m.info.X, lm.global_node, 1);
+  keep_items(m.info.body, lm.global_node, 1);
+  keep_items(m.info.constraint, lm.global_node, 1);
+  keep_items(m.info.prescribed, lm.global_node, 1);
+  m.rigid_of_node = whole.rigid_of_node;
+  keep_items(m.rigid_of_node, lm.global_node, 1);
+  m.bodies = whole.bodies;
+  for (Body& b : m.bodies) {
+    lm.body_first.push_back(b.first_node);
+    lm.body_count.push_back(b.node_count);
+    const auto lo = std::lower_bound(lm.global_node.begin(), lm.global_node.end(), b.first_node);
+    const auto hi =
+        std::lower_bound(lm.global_node.begin(), lm.global_node.end(), b.first_node + b.node_count);
+    b.first_node = static_cast<int>(lo - lm.global_node.begin());
+    b.node_count = static_cast<int>(hi - lo);
+  }
+
+  // Elements: per batch the rank's (and a rigid body's, every rank's), in order.
+  std::vector<std::int32_t> slot_local(whole.corner_f_int.size(), -1);
+  std::size_t corners = 0;
+  {
+    int global = 0;
+    for (const ElementBatch& wb : whole.batches) {
+      std::vector<int> keep;
+      for (int e = 0; e < wb.size(); ++e, ++global) {
+        const int q = p.element_rank[global];
+        if (q < 0 || q == rank) keep.push_back(e);
+      }
+      ElementBatch b = wb;
+      const auto n = static_cast<std::size_t>(wb.size());
+      auto cut = [&](auto& a, const char*) {
+        if (n > 0) keep_items(a, keep, a.size() / n);
+      };
+      for_each_batch_array(b, cut);
+      for_each_batch_reference_array(b, cut);
+      keep_items(b.conn, keep, static_cast<std::size_t>(b.npe));
+      for (int& c : b.conn) c = local_of[c];
+      b.corner_offset = corners;
+      for (std::size_t el = 0; el < keep.size(); ++el)
+        for (int k = 0; k < b.npe; ++k)
+          slot_local[wb.corner_offset + static_cast<std::size_t>(keep[el]) * b.npe + k] =
+              static_cast<std::int32_t>(corners + el * b.npe + k);
+      corners += keep.size() * static_cast<std::size_t>(b.npe);
+      lm.global_element.push_back(std::move(keep));
+      m.batches.push_back(std::move(b));
+    }
+  }
+
+  // The corner slots received, appended in rank order, and those sent.
+  const ExchangePlan plan = exchange_plan(whole, p, rank);
+  for (int q = 0; q < p.ranks; ++q) {
+    if (q == rank || (plan.recv_slots[q].empty() && plan.send_slots[q].empty())) continue;
+    SlotLink nb;
+    nb.rank = q;
+    for (std::uint32_t s : plan.recv_slots[q]) {
+      nb.recv.push_back(static_cast<std::uint32_t>(corners));
+      slot_local[s] = static_cast<std::int32_t>(corners++);
+    }
+    for (std::uint32_t s : plan.send_slots[q]) {
+      if (slot_local[s] < 0) throw std::logic_error("a slot sent that the rank does not compute");
+      nb.send.push_back(static_cast<std::uint32_t>(slot_local[s]));
+    }
+    lm.neighbours.push_back(std::move(nb));
+  }
+  if (corners > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::invalid_argument("more than 2^31 - 1 element corners on one rank");
+  m.corner_f_int.assign(corners, Vec3::Zero());
+  m.corner_f_hg.assign(corners, Vec3::Zero());
+  m.node_corner_start.assign(nl + 1, 0);
+  for (int i = 0; i < nl; ++i) {
+    const int g = lm.global_node[i];
+    for (int k = whole.node_corner_start[g]; k < whole.node_corner_start[g + 1]; ++k) {
+      const std::int32_t s = slot_local[whole.corner_of_node[k]];
+      if (s < 0) throw std::logic_error("a held node's corner neither computed nor received");
+      m.corner_of_node.push_back(static_cast<std::uint32_t>(s));
+    }
+    m.node_corner_start[i + 1] = static_cast<int>(m.corner_of_node.size());
+  }
+
+  // Contacts (against analytic surfaces only, ranks_unsupported): the held
+  // candidates; motions: the held nodes; the probes are rank 0's (outputs).
+  m.contacts = whole.contacts;
+  for (ContactPair& c : m.contacts) c.candidates = to_local(c.candidates, local_of);
+  m.motions = whole.motions;
+  for (PrescribedMotion& pm : m.motions) pm.nodes = to_local(pm.nodes, local_of);
+
+  // The energy leaves of every body (energy_terms.hpp).
+  for (int b = 0; b < static_cast<int>(whole.bodies.size()); ++b) {
+    const Body& body = whole.bodies[b];
+    if (body.type == BodyType::surface) continue;
+    for (int f = body.first_node; f < body.first_node + body.node_count; f += kEnergyLeaf) {
+      LocalModel::Leaf leaf;
+      leaf.body = b;
+      leaf.first = f;
+      leaf.count = std::min(kEnergyLeaf, body.first_node + body.node_count - f);
+      leaf.owner = owner[f];
+      for (int g = f; g < f + leaf.count; ++g)
+        if (owner[g] != leaf.owner) leaf.owner = -1;
+      if (leaf.owner == rank) lm.my_leaves.push_back({local_of[f], local_of[f] + leaf.count});
+      if (leaf.owner < 0)
+        for (int g = f; g < f + leaf.count; ++g)
+          if (owner[g] == rank) lm.my_divided_nodes.push_back(local_of[g]);
+      lm.leaves.push_back(leaf);
+    }
+  }
+  if (rank == 0) {
+    lm.node_owner = owner;
+    lm.element_rank = p.element_rank;
+    lm.leaves_of_rank.assign(p.ranks, 0);
+    lm.divided_of_rank.assign(p.ranks, 0);
+    for (const LocalModel::Leaf& leaf : lm.leaves) {
+      if (leaf.owner >= 0) {
+        ++lm.leaves_of_rank[leaf.owner];
+        continue;
+      }
+      for (int g = leaf.first; g < leaf.first + leaf.count; ++g) ++lm.divided_of_rank[owner[g]];
+    }
+  }
+  lm.initial_energy = initial_kinetic_energy(whole);
+  return lm;
+}
+
+}  // namespace impact

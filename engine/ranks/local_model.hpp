@@ -1,0 +1,72 @@
+// One MPI rank's share of a model (issue 17): its elements and the nodes
+// they touch, numbered locally in the whole model's order, with what it
+// exchanges with the other ranks each step and how its energy terms join
+// theirs. Built on every rank from the whole model and its partition (so
+// the whole model is built once on every rank at the start; rank 0 keeps
+// it to write the outputs from).
+//
+// The local model runs the unchanged step (run/simulation.cpp) on local
+// ids:
+// - the elements of each batch in increasing global order, every batch
+//   kept (some empty), so batch ids are the whole model's;
+// - the nodes held (touched by an element of the rank; a rigid body's and
+//   those of no element are held by every rank) in increasing global
+//   order, so each body's nodes stay one range;
+// - the corner slots: its own elements', then those it receives appended,
+//   and each node's list in the whole model's order (increasing global
+//   slot id), so that its gather adds the same terms in the same order
+//   as one process: the same bits (ranks/README.md).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/model.hpp"
+#include "ranks/exchange_plan.hpp"
+#include "ranks/partition.hpp"
+
+namespace impact {
+
+struct LocalModel {
+  Model model;
+  int rank = 0, ranks = 1;
+  std::vector<int> global_node;  // per local node, its id in the whole model (increasing)
+  std::vector<char> owned;       // per local node: this rank owns it (adds its energy terms)
+  // Per batch, per local element: its index in the whole model's batch.
+  std::vector<std::vector<int>> global_element;
+  // Per body: its first node and its node count in the whole model.
+  std::vector<int> body_first, body_count;
+  // The corner slots exchanged each step with each neighbour rank (local
+  // ids): its own elements' sent, the appended ones received into.
+  std::vector<SlotLink> neighbours;
+  // The energy sums (step/energy_terms.hpp): the leaves of every body of
+  // the whole model, in order; each leaf whole on one rank (its owner
+  // sums it, `pure`) or divided (every owner of its nodes sends their
+  // terms, rank 0 adds them in node order).
+  struct Leaf {
+    int body = 0;
+    int first = 0, count = 0;  // global node ids [first, first + count)
+    int owner = -1;            // the rank that owns every node, or -1: divided
+  };
+  std::vector<Leaf> leaves;
+  std::vector<int> node_owner;    // rank 0 only: per global node, its owner
+  std::vector<int> element_rank;  // rank 0 only: the partition's (ranks/partition.hpp)
+  // This rank's part: the pure leaves it sums (local node ranges, in leaf
+  // order) and its owned nodes in divided leaves (local ids, in order).
+  std::vector<std::array<int, 2>> my_leaves;
+  std::vector<int> my_divided_nodes;
+  // Per rank (rank 0 only): how many pure leaves and divided-leaf nodes it sends.
+  std::vector<int> leaves_of_rank, divided_of_rank;
+  double initial_energy = 0;  // E_0 of the whole model, in the one-process order
+};
+
+// Why `m` cannot run divided between ranks yet (what the first version of
+// issue 17 leaves out), or empty when it can.
+std::string ranks_unsupported(const Model& m);
+
+// Rank `rank`'s share of `whole` divided by `p`.
+LocalModel make_local_model(const Model& whole, const Partition& p, int rank);
+
+}  // namespace impact

@@ -1,0 +1,65 @@
+// RankCoupling over MPI (issue 17; run/rank_coupling.hpp): what a rank's
+// Simulation asks of the others, each a collective call on `comm`.
+// - exchange_corners: the corner slots, point to point (halo_exchange.hpp).
+// - reduce_check: one MPI_Allgather of each rank's smallest step and first
+//   inverted element, reduced in rank order to the one-process choice.
+// - sum_energies: one MPI_Gatherv to rank 0 of each rank's pure leaf sums
+//   and its terms in divided leaves (ranks/local_model.hpp), which rank 0
+//   adds in the one-process order; one MPI_Bcast of the bodies' sums and
+//   the step's flags back.
+// - gather_outputs: when a history row or a frame is due, one MPI_Gatherv
+//   of the owned nodes' state (and, for a frame, the elements' stresses
+//   and material states) into rank 0's whole model, and of the contacts'
+//   forces, which rank 0 sums per pair in the one-process contact order.
+#pragma once
+
+#include <mpi.h>
+
+#include <memory>
+#include <vector>
+
+#include "ranks/halo_exchange.hpp"
+#include "ranks/local_model.hpp"
+#include "run/rank_coupling.hpp"
+
+namespace impact {
+
+class MpiCoupling final : public RankCoupling {
+ public:
+  // lm: this rank's share (its model may have been moved to the
+  // Simulation); whole: rank 0's whole model, which it writes the outputs
+  // from (null on the other ranks).
+  MpiCoupling(MPI_Comm comm, LocalModel lm, std::unique_ptr<Model> whole);
+
+  int rank() const override { return lm_.rank; }
+  int ranks() const override { return lm_.ranks; }
+  void exchange_corners(Model& m) override;
+  void reduce_check(ElementCheck& c) override;
+  void sum_energies(const Model& m, const StepTimes& st, std::vector<EnergySums>& sums,
+                    RankStepFlags& flags) override;
+  const Model* output_model() const override { return whole_.get(); }
+  void gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
+                      const std::vector<Vec3>& impulses, double dt_n, bool frame) override;
+  int global_node_id(int local) const override { return lm_.global_node[local]; }
+  std::pair<int, int> body_node(int global) const override;
+  double initial_energy() const override { return lm_.initial_energy; }
+  bool all(bool ok) override;
+  [[noreturn]] void abort(int code) override;
+
+  // What this rank spent in communication so far (seconds of the calls
+  // above, waiting included) and the bytes it sent (benchmarks).
+  double comm_seconds() const { return comm_seconds_; }
+  double bytes_sent() const { return bytes_sent_; }
+  const LocalModel& local() const { return lm_; }
+
+ private:
+  MPI_Comm comm_;
+  LocalModel lm_;
+  std::unique_ptr<Model> whole_;
+  HaloBuffers halo_;
+  std::vector<double> send_, recv_, bcast_;
+  std::vector<int> counts_, displs_;
+  double comm_seconds_ = 0, bytes_sent_ = 0;
+};
+
+}  // namespace impact
