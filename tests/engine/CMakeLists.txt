@@ -24,6 +24,7 @@ target_compile_definitions(test_cli PRIVATE IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DI
 impact_add_test(test_exact_sum model/test_exact_sum.cpp impact_model)
 impact_add_test(test_partition ranks/test_partition.cpp impact_engine)
 impact_add_test(test_exchange_plan ranks/test_exchange_plan.cpp impact_engine)
+impact_add_test(test_local_model ranks/test_local_model.cpp impact_engine)
 impact_add_test(test_analytic_surface geometry/test_analytic_surface.cpp impact_setup)
 impact_add_test(test_boundary_conditions step/test_boundary_conditions.cpp impact_engine)
 impact_add_test(test_prescribe_motion step/test_prescribe_motion.cpp impact_engine)
@@ -94,4 +95,37 @@ if(IMPACT_MPI)
     set_tests_properties(test_halo_exchange_mpi_${n} PROPERTIES LABELS mpi PROCESSORS ${n}
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   endforeach()
+  # mpirun -np N impact run SCENE against --threads 1 and 2 (issue 17):
+  # history.csv, the frames and summary.json byte-identical
+  # (ranks/compare_ranks.py). CI-sized meshes and end times; the full
+  # demos give the same (engine/ranks/README.md).
+  function(impact_ranks_test name scene ranks threads)
+    set(sets)
+    foreach(kv ${ARGN})
+      list(APPEND sets --set ${kv})
+    endforeach()
+    add_test(NAME ranks_${name}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
+              $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/demos/${scene}
+              ${ranks} --threads-per-rank ${threads} ${sets})
+    set_tests_properties(ranks_${name} PROPERTIES LABELS mpi PROCESSORS 2)
+  endfunction()
+  impact_ranks_test(bar_on_wall_3 bar/bar.yaml 3 1)
+  impact_ranks_test(taylor_bar_2x2 taylor_bar/taylor_3d.yaml 2 2 bodies.0.mesh.cells.radial=4
+                    bodies.0.mesh.cells.axial=30 end_time=30e-6)
+  impact_ranks_test(taylor_bar_hex8_full_3 taylor_bar/taylor_3d.yaml 3 1 bodies.0.element=hex8_full
+                    bodies.0.mesh.cells.radial=3 bodies.0.mesh.cells.axial=20 end_time=20e-6)
+  impact_ranks_test(cylinder_oblique_2 cylinder_oblique.yaml 2 1 bodies.0.mesh.cells.radial=6
+                    bodies.0.mesh.cells.axial=24 end_time=60e-6)
+  impact_ranks_test(hertz_axisymmetric_2 hertz/hertz_axisymmetric.yaml 2 1
+                    bodies.0.mesh.cells.radial=20)
+  impact_ranks_test(plate_quad4_2 plate/plate.yaml 2 1 end_time=50e-6)
+  impact_ranks_test(rubber_friction_2x2 seeds/rubber_block.yaml 2 2 end_time=0.005)
+  impact_ranks_test(shock_eos_2 shock/plate_impact.yaml 2 1 end_time=1.5e-6)
+  # What the first version does not divide: refused, exit 2, nothing written.
+  add_test(NAME ranks_refuses_free_rigid_ball
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
+            $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/demos/rigid/ball_on_plate.yaml
+            2 --refused "free rigid bodies (type: rigid, motion: free), which impact does not yet divide")
+  set_tests_properties(ranks_refuses_free_rigid_ball PROPERTIES LABELS mpi PROCESSORS 2)
 endif()
