@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/boundary.hpp"
 #include "model/model_arrays.hpp"
 #include "step/energy_terms.hpp"
 
@@ -34,14 +35,11 @@ std::vector<int> to_local(const std::vector<int>& nodes, const std::vector<int>&
 
 std::string ranks_unsupported(const Model& m) {
   if (!m.rods.empty()) return "rods (element: rod)";
-  if (!m.rigid.empty()) return "free rigid bodies (type: rigid, motion: free)";
   for (const ElementBatch& b : m.batches)
     if (b.erodes()) return "erosion (a material with erosion)";
-  for (const ContactPair& c : m.contacts) {
-    if (c.penalty) return "penalty contact (contacts[].method: penalty)";
-    if (c.kind != ContactPair::Kind::surface)
-      return "contact between meshed bodies or with a ball (the contact '" + c.name + "')";
-  }
+  for (const ContactPair& c : m.contacts)
+    if (c.penalty && c.kind != ContactPair::Kind::bodies)
+      return "penalty contact against a surface or a ball (the contact '" + c.name + "')";
   if (m.def.output.checkpoint_interval > 0) return "checkpoints (output.checkpoint_interval)";
   return {};
 }
@@ -80,12 +78,33 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
       owner[g] = 0;
     }
   }
+  // Contact between meshed bodies, or of one with a ball, is detected and
+  // solved on every rank alike (README, "Contact across ranks"): every rank
+  // holds the surface nodes of the bodies it names (their corner slots
+  // received from every rank, `everywhere`), and keeps the whole node range
+  // of those bodies, so that their body-local ids (the contact search's)
+  // are the whole model's. Their other nodes that no element of the rank
+  // touches are placeholders: never updated with forces, read by nothing.
+  std::vector<char> whole_body(whole.bodies.size(), 0), everywhere(nn, 0);
+  for (const ContactPair& c : whole.contacts) {
+    if (c.kind == ContactPair::Kind::bodies) whole_body[c.a] = whole_body[c.b] = 1;
+    if (c.kind == ContactPair::Kind::ball) whole_body[c.a] = 1;
+  }
+  for (std::size_t b = 0; b < whole.bodies.size(); ++b) {
+    const Body& body = whole.bodies[b];
+    if (!whole_body[b] || body.batches.empty()) continue;
+    for (int j : broadphase::surface_nodes(body_boundary(whole, body)))
+      everywhere[body.first_node + j] = 1;
+  }
+  for (int g = 0; g < nn; ++g)
+    if (everywhere[g]) held[g] = 1;
   std::vector<int> local_of(nn, -1);
   for (int g = 0; g < nn; ++g)
-    if (held[g]) {
+    if (held[g] || whole_body[whole.info.body[g]]) {
       local_of[g] = static_cast<int>(lm.global_node.size());
       lm.global_node.push_back(g);
       lm.owned.push_back(owner[g] == rank);
+      lm.held.push_back(held[g] != 0);
     }
   const int nl = static_cast<int>(lm.global_node.size());
 
@@ -105,6 +124,7 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   keep_items(m.info.body, lm.global_node, 1);
   keep_items(m.info.constraint, lm.global_node, 1);
   keep_items(m.info.prescribed, lm.global_node, 1);
+  m.rigid = whole.rigid;  // free rigid bodies: every rank moves them alike (their nodes: all ranks)
   m.rigid_of_node = whole.rigid_of_node;
   keep_items(m.rigid_of_node, lm.global_node, 1);
   m.bodies = whole.bodies;
@@ -149,8 +169,34 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
     }
   }
 
-  // The corner slots received, appended in rank order, and those sent.
-  const ExchangePlan plan = exchange_plan(whole, p, rank);
+  // The corner slots received, appended in rank order, and those sent: the
+  // plan's (nodes the elements of both touch) and every slot at a node held
+  // everywhere, in increasing global slot order.
+  ExchangePlan plan = exchange_plan(whole, p, rank);
+  {
+    int global = 0;
+    for (const ElementBatch& b : whole.batches)
+      for (int e = 0; e < b.size(); ++e, ++global) {
+        const int q = p.element_rank[global];
+        if (q < 0) continue;
+        for (int k = 0; k < b.npe; ++k) {
+          const std::size_t at = static_cast<std::size_t>(e) * b.npe + k;
+          if (!everywhere[b.conn[at]]) continue;
+          const auto slot = static_cast<std::uint32_t>(b.corner_offset + at);
+          if (q != rank) {
+            plan.recv_slots[q].push_back(slot);
+          } else {
+            for (int to = 0; to < p.ranks; ++to)
+              if (to != rank) plan.send_slots[to].push_back(slot);
+          }
+        }
+      }
+    for (auto* lists : {&plan.recv_slots, &plan.send_slots})
+      for (auto& l : *lists) {
+        std::sort(l.begin(), l.end());
+        l.erase(std::unique(l.begin(), l.end()), l.end());
+      }
+  }
   for (int q = 0; q < p.ranks; ++q) {
     if (q == rank || (plan.recv_slots[q].empty() && plan.send_slots[q].empty())) continue;
     SlotLink nb;
@@ -172,6 +218,10 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   m.node_corner_start.assign(nl + 1, 0);
   for (int i = 0; i < nl; ++i) {
     const int g = lm.global_node[i];
+    if (!lm.held[i]) {  // a placeholder: no forces
+      m.node_corner_start[i + 1] = static_cast<int>(m.corner_of_node.size());
+      continue;
+    }
     for (int k = whole.node_corner_start[g]; k < whole.node_corner_start[g + 1]; ++k) {
       const std::int32_t s = slot_local[whole.corner_of_node[k]];
       if (s < 0) throw std::logic_error("a held node's corner neither computed nor received");
@@ -180,10 +230,20 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
     m.node_corner_start[i + 1] = static_cast<int>(m.corner_of_node.size());
   }
 
-  // Contacts (against analytic surfaces only, ranks_unsupported): the held
-  // candidates; motions: the held nodes; the probes are rank 0's (outputs).
+  // Contacts: against a surface, the held candidates; against a ball, the
+  // body's boundary nodes (every node of it in one process, of which only
+  // the boundary can reach the ball); between bodies, as they are
+  // (body-local ids). Motions: their local nodes. The probes are rank 0's
+  // (outputs).
   m.contacts = whole.contacts;
-  for (ContactPair& c : m.contacts) c.candidates = to_local(c.candidates, local_of);
+  std::vector<int> held_of(nn, -1);
+  for (int i = 0; i < nl; ++i)
+    if (lm.held[i]) held_of[lm.global_node[i]] = i;
+  for (ContactPair& c : m.contacts) {
+    if (c.kind == ContactPair::Kind::ball && c.candidates.empty())
+      c.candidates = boundary_nodes(whole, whole.bodies[c.a], false);
+    c.candidates = to_local(c.candidates, held_of);
+  }
   m.motions = whole.motions;
   for (PrescribedMotion& pm : m.motions) pm.nodes = to_local(pm.nodes, local_of);
 

@@ -34,6 +34,10 @@ struct LocalModel {
   int rank = 0, ranks = 1;
   std::vector<int> global_node;  // per local node, its id in the whole model (increasing)
   std::vector<char> owned;       // per local node: this rank owns it (adds its energy terms)
+  // Per local node: held (its forces whole: an element of the rank touches
+  // it, or it is on a contact surface every rank holds), or a placeholder
+  // (a node of a body in body contact kept for its ids, never updated).
+  std::vector<char> held;
   // Per batch, per local element: its index in the whole model's batch.
   std::vector<std::vector<int>> global_element;
   // Per body: its first node and its node count in the whole model.

@@ -234,7 +234,10 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
     }
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const ContactPoint& cp = contacts[k];
-    if (!lm_.owned[cp.node]) continue;
+    // A pair against a surface has its contacts divided between the ranks;
+    // the others' contacts are on every rank (local_model.cpp), summed
+    // there as one process sums them.
+    if (!lm_.owned[cp.node] || m.contacts[cp.pair].kind != ContactPair::Kind::surface) continue;
     // As solve_contacts sums them (a contact against a surface: weight 1).
     const Vec3 F = impulses[k] / dt_n;
     const double fn = F.dot(cp.normal);
@@ -257,6 +260,16 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
   bytes_sent_ += 8.0 * static_cast<double>(count);
   if (lm_.rank != 0) return;
   Model& w = *whole_;
+  // What every rank holds alike: the free rigid bodies, the bodies'
+  // surfaces (their motion) and counts; the node ranges stay the whole
+  // model's.
+  w.rigid = m.rigid;
+  for (std::size_t b = 0; b < w.bodies.size(); ++b) {
+    const int first = w.bodies[b].first_node, count = w.bodies[b].node_count;
+    w.bodies[b] = m.bodies[b];
+    w.bodies[b].first_node = first;
+    w.bodies[b].node_count = count;
+  }
   std::vector<std::size_t> at(displs.begin(), displs.end());
   for (int g = 0; g < w.state.size(); ++g) {
     std::size_t& a = at[static_cast<std::size_t>(lm_.node_owner[g])];
@@ -283,8 +296,9 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
       }
     }
   }
-  // The contacts, sorted by pair then slave node as one process has them
-  // (solve_contacts.cpp), summed per pair in that order.
+  // The contacts against surfaces, sorted by pair then slave node as one
+  // process has them (solve_contacts.cpp; one a node and pair), summed per
+  // pair in that order; the other pairs' sums are rank 0's own.
   struct Record {
     int pair, node;
     double fn;
@@ -298,10 +312,12 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
   std::sort(records.begin(), records.end(), [](const Record& a, const Record& b) {
     return std::tie(a.pair, a.node) < std::tie(b.pair, b.node);
   });
-  for (ContactPair& p : w.contacts) {
-    p.normal_force = 0;
-    p.tangential_force = Vec3::Zero();
-    p.active = 0;
+  for (std::size_t k = 0; k < w.contacts.size(); ++k) {
+    ContactPair& p = w.contacts[k];
+    const bool divided = p.kind == ContactPair::Kind::surface;
+    p.normal_force = divided ? 0.0 : m.contacts[k].normal_force;
+    p.tangential_force = divided ? Vec3::Zero() : m.contacts[k].tangential_force;
+    p.active = divided ? 0 : m.contacts[k].active;
   }
   for (const Record& r : records) {
     ContactPair& p = w.contacts[r.pair];

@@ -38,6 +38,8 @@ class MpiCoupling final : public RankCoupling {
   void sum_energies(const Model& m, const StepTimes& st, std::vector<EnergySums>& sums,
                     RankStepFlags& flags) override;
   const Model* output_model() const override { return whole_.get(); }
+  // Rank 0: the whole model the outputs are written from.
+  void keep_output_model(std::unique_ptr<Model> whole) { whole_ = std::move(whole); }
   void gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
                       const std::vector<Vec3>& impulses, double dt_n, bool frame) override;
   int global_node_id(int local) const override { return lm_.global_node[local]; }

@@ -33,11 +33,14 @@ std::unique_ptr<Simulation> rank_simulation(Model whole, RunOptions options,
   }
   LocalModel lm = make_local_model(whole, p, rank);
   Model local = std::move(lm.model);
-  std::unique_ptr<Model> out = rank == 0 ? std::make_unique<Model>(std::move(whole)) : nullptr;
-  coupling = std::make_unique<MpiCoupling>(MPI_COMM_WORLD, std::move(lm), std::move(out));
+  coupling = std::make_unique<MpiCoupling>(MPI_COMM_WORLD, std::move(lm), nullptr);
   options.ranks = coupling.get();
+  options.contact_model = &whole;
   if (rank != 0) options.quiet = true;
-  return std::make_unique<Simulation>(std::move(local), options);
+  auto sim = std::make_unique<Simulation>(std::move(local), options);
+  // Rank 0 writes the outputs from the whole model; the others drop it.
+  if (rank == 0) coupling->keep_output_model(std::make_unique<Model>(std::move(whole)));
+  return sim;
 }
 
 }  // namespace impact

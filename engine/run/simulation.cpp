@@ -36,7 +36,7 @@ std::string fmt(double v) {
 Simulation::Simulation(Model model, RunOptions options)
     : model_(std::move(model)),
       options_(std::move(options)),
-      body_search_(model_),
+      body_search_(options_.contact_model ? *options_.contact_model : model_),
       rod_search_(model_) {
   if (RankCoupling* rc = options_.ranks)
     element_workspace_.before_gather = [rc](Model& m) { rc->exchange_corners(m); };

@@ -36,6 +36,10 @@ struct RunOptions {
   // the Simulation. Only rank 0 writes outputs, from the coupling's output
   // model. Null: one process.
   RankCoupling* ranks = nullptr;
+  // With `ranks`: the whole model, which the contact searches between
+  // bodies are built from (their surfaces and body-local ids; read only by
+  // the constructor).
+  const Model* contact_model = nullptr;
 };
 
 class Simulation {

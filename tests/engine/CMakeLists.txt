@@ -106,26 +106,30 @@ if(IMPACT_MPI)
     endforeach()
     add_test(NAME ranks_${name}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
-              $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/demos/${scene}
+              $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/${scene}
               ${ranks} --threads-per-rank ${threads} ${sets})
     set_tests_properties(ranks_${name} PROPERTIES LABELS mpi PROCESSORS 2)
   endfunction()
-  impact_ranks_test(bar_on_wall_3 bar/bar.yaml 3 1)
-  impact_ranks_test(taylor_bar_2x2 taylor_bar/taylor_3d.yaml 2 2 bodies.0.mesh.cells.radial=4
+  impact_ranks_test(bar_on_wall_3 demos/bar/bar.yaml 3 1)
+  impact_ranks_test(taylor_bar_2x2 demos/taylor_bar/taylor_3d.yaml 2 2 bodies.0.mesh.cells.radial=4
                     bodies.0.mesh.cells.axial=30 end_time=30e-6)
-  impact_ranks_test(taylor_bar_hex8_full_3 taylor_bar/taylor_3d.yaml 3 1 bodies.0.element=hex8_full
+  impact_ranks_test(taylor_bar_hex8_full_3 demos/taylor_bar/taylor_3d.yaml 3 1 bodies.0.element=hex8_full
                     bodies.0.mesh.cells.radial=3 bodies.0.mesh.cells.axial=20 end_time=20e-6)
-  impact_ranks_test(cylinder_oblique_2 cylinder_oblique.yaml 2 1 bodies.0.mesh.cells.radial=6
+  impact_ranks_test(cylinder_oblique_2 demos/cylinder_oblique.yaml 2 1 bodies.0.mesh.cells.radial=6
                     bodies.0.mesh.cells.axial=24 end_time=60e-6)
-  impact_ranks_test(hertz_axisymmetric_2 hertz/hertz_axisymmetric.yaml 2 1
+  impact_ranks_test(hertz_axisymmetric_2 demos/hertz/hertz_axisymmetric.yaml 2 1
                     bodies.0.mesh.cells.radial=20)
-  impact_ranks_test(plate_quad4_2 plate/plate.yaml 2 1 end_time=50e-6)
-  impact_ranks_test(rubber_friction_2x2 seeds/rubber_block.yaml 2 2 end_time=0.005)
-  impact_ranks_test(shock_eos_2 shock/plate_impact.yaml 2 1 end_time=1.5e-6)
+  impact_ranks_test(plate_quad4_2 demos/plate/plate.yaml 2 1 end_time=50e-6)
+  impact_ranks_test(rubber_friction_2x2 demos/seeds/rubber_block.yaml 2 2 end_time=0.005)
+  impact_ranks_test(shock_eos_2 demos/shock/plate_impact.yaml 2 1 end_time=1.5e-6)
+  impact_ranks_test(block_on_block_friction_2 tests/engine/ranks/block_on_block.yaml 2 1)
+  impact_ranks_test(block_on_block_friction_3x2 tests/engine/ranks/block_on_block.yaml 3 2)
+  impact_ranks_test(rigid_ball_on_plate_2 demos/rigid/ball_on_plate.yaml 2 1 end_time=40e-6)
   # What the first version does not divide: refused, exit 2, nothing written.
-  add_test(NAME ranks_refuses_free_rigid_ball
+  add_test(NAME ranks_refuses_erosion
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
-            $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/demos/rigid/ball_on_plate.yaml
-            2 --refused "free rigid bodies (type: rigid, motion: free), which impact does not yet divide")
-  set_tests_properties(ranks_refuses_free_rigid_ball PROPERTIES LABELS mpi PROCESSORS 2)
+            $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR}/demos/perforation/sphere_plate.yaml 2
+            --refused "erosion (a material with erosion), which impact does not yet divide")
+  set_tests_properties(ranks_refuses_erosion PROPERTIES LABELS mpi PROCESSORS 2)
 endif()
