@@ -146,6 +146,9 @@ struct RunResult {
   int exit_code = 0;
   int threads = 1;
   int ranks = 1;  // MPI ranks (issue 17): summary.json's `ranks` when more than 1
+  // On ranks (RankCoupling::communication): the step's communication
+  // seconds and bytes a step, the outputs' gathering seconds.
+  double communication_seconds = 0, bytes_per_step = 0, output_gather_seconds = 0;
   long contact_unconverged_steps = 0;  // steps whose contact sweeps ran out of budget
   int contact_max_sweeps = 0;
   bool summary_written = false;  // summary.json was written (not when its folder could not be made)

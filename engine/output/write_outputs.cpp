@@ -656,7 +656,13 @@ std::string summary_json(const Model& m, const RunResult& r) {
   j["elements"] = elements;
   j["nodes"] = m.state.size();
   j["threads"] = r.threads;
-  if (r.ranks > 1) j["ranks"] = r.ranks;  // threads per rank, then (issue 17)
+  // On MPI ranks (issue 17): threads is then per rank.
+  if (r.ranks > 1) {
+    j["ranks"] = r.ranks;
+    j["communication_seconds"] = r.communication_seconds;
+    j["bytes_per_step"] = r.bytes_per_step;
+    j["output_gather_seconds"] = r.output_gather_seconds;
+  }
   j["us_per_element_cycle"] = us;
   j["energy_error"] = r.energies.error;
   j["max_abs_energy_error"] = r.energies.max_abs_error;

@@ -208,7 +208,7 @@ void MpiCoupling::sum_energies(const Model& m, const StepTimes& st, std::vector<
 
 void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
                                  const std::vector<Vec3>& impulses, double dt_n, bool frame) {
-  const CommTimer timed(comm_seconds_);
+  const CommTimer timed(gather_seconds_);
   // Nodes: the owned ones in increasing global order, then (a frame) the
   // rank's elements in batch and element order, then its owned nodes'
   // contacts (pair, global node, normal force, tangential force).
@@ -257,7 +257,6 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
   std::vector<double> all(static_cast<std::size_t>(total));
   MPI_Gatherv(send_.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
               MPI_DOUBLE, 0, comm_);
-  bytes_sent_ += 8.0 * static_cast<double>(count);
   if (lm_.rank != 0) return;
   Model& w = *whole_;
   // What every rank holds alike: the free rigid bodies, the bodies'
@@ -325,6 +324,15 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
     p.tangential_force += r.ft;
     p.active += 1;
   }
+}
+
+void MpiCoupling::communication(long steps, double& seconds, double& bytes_per_step,
+                                double& gather_seconds) {
+  double bytes = 0;
+  MPI_Allreduce(&comm_seconds_, &seconds, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  MPI_Allreduce(&gather_seconds_, &gather_seconds, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  MPI_Allreduce(&bytes_sent_, &bytes, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  bytes_per_step = steps > 0 ? bytes / static_cast<double>(steps) : 0.0;
 }
 
 bool MpiCoupling::all(bool ok) {

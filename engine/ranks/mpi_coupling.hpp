@@ -46,12 +46,10 @@ class MpiCoupling final : public RankCoupling {
   std::pair<int, int> body_node(int global) const override;
   double initial_energy() const override { return lm_.initial_energy; }
   bool all(bool ok) override;
+  void communication(long steps, double& seconds, double& bytes_per_step,
+                     double& gather_seconds) override;
   [[noreturn]] void abort(int code) override;
 
-  // What this rank spent in communication so far (seconds of the calls
-  // above, waiting included) and the bytes it sent (benchmarks).
-  double comm_seconds() const { return comm_seconds_; }
-  double bytes_sent() const { return bytes_sent_; }
   const LocalModel& local() const { return lm_; }
 
  private:
@@ -61,7 +59,8 @@ class MpiCoupling final : public RankCoupling {
   HaloBuffers halo_;
   std::vector<double> send_, recv_, bcast_;
   std::vector<int> counts_, displs_;
-  double comm_seconds_ = 0, bytes_sent_ = 0;
+  double comm_seconds_ = 0, bytes_sent_ = 0;  // the step's collectives
+  double gather_seconds_ = 0;                 // gathering the outputs to rank 0
 };
 
 }  // namespace impact

@@ -57,6 +57,11 @@ class RankCoupling {
   virtual int global_node_id(int local) const = 0;
   // A node of the whole model (global id): its body and index in the body.
   virtual std::pair<int, int> body_node(int global) const = 0;
+  // At the end of a run (summary.json): the largest rank's seconds in the
+  // step's communication (waiting included), the bytes all ranks sent a
+  // step for it, and the largest rank's seconds gathering outputs to rank 0.
+  virtual void communication(long steps, double& seconds, double& bytes_per_step,
+                             double& gather_seconds) = 0;
   // Whether every rank's `ok` is true.
   virtual bool all(bool ok) = 0;
   // Ends every rank's process with `code` (rank 0 could not write an

@@ -575,6 +575,9 @@ RunResult Simulation::run() {
   result_.energies = energies_;
   result_.threads = options_.threads;
   result_.ranks = options_.ranks ? options_.ranks->ranks() : 1;
+  if (rc && !abort_ranks)
+    rc->communication(result_.steps, result_.communication_seconds, result_.bytes_per_step,
+                      result_.output_gather_seconds);
   if (!std::isfinite(result_.dt_min)) result_.dt_min = 0;
   if (writer_) {
     writer_->finish_progress();

@@ -56,20 +56,24 @@ def main():
     ap.add_argument("--ranks", default="2,16,64,256")
     ap.add_argument("--cells", type=int, default=100)
     a = ap.parse_args()
+    main_with(a.binary, [int(x) for x in a.ranks.split(",")], a.cells)
+
+
+def main_with(binary, rank_counts, cells):
     with tempfile.TemporaryDirectory() as tmp:
         box = os.path.join(tmp, "box.yaml")
         with open(box, "w") as f:
-            f.write(BOX.format(n=a.cells ** 3, c=a.cells, contacts=""))
+            f.write(BOX.format(n=cells ** 3, c=cells, contacts=""))
         scenes = [("Taylor bar, 15,552 hex8", TAYLOR,
                    ["bodies.0.mesh.cells.axial=81", "output.frames=0"]),
-                  ("box, %d hex8" % a.cells ** 3, box, [])]
+                  ("box, %d hex8" % cells ** 3, box, [])]
         print("| scene | ranks | largest rank (us a cycle) | imbalance | shared nodes | "
               "largest rank receives (KiB a step) | projected step (us) | speed-up |")
         print("|---|---|---|---|---|---|---|---|")
         for name, scene, sets in scenes:
             one = None
-            for n in [int(x) for x in a.ranks.split(",")]:
-                cost, total, imbalance, shared, received = partition(a.binary, scene, n, sets)
+            for n in rank_counts:
+                cost, total, imbalance, shared, received = partition(binary, scene, n, sets)
                 one = total if one is None else one
                 t = cost + received / BANDWIDTH + 2 * NEIGHBOURS * LATENCY
                 print("| %s | %d | %.4g | %.3f | %d | %.1f | %.1f | %.1f |" %

@@ -20,7 +20,8 @@ import sys
 import tempfile
 
 # What differs between runs of one result: how long, on what, at what cost.
-RUN_KEYS = {"wall_seconds", "threads", "ranks", "us_per_element_cycle", "profile"}
+RUN_KEYS = {"wall_seconds", "threads", "ranks", "us_per_element_cycle", "profile",
+            "communication_seconds", "bytes_per_step", "output_gather_seconds"}
 
 
 def run(cmd, env=None):
