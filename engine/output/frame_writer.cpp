@@ -356,6 +356,37 @@ void PvdCollection::write() const {
   atomic_write_text(path_, xml);
 }
 
+void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
+                const FrameData& layout) {
+  // VTK's parallel unstructured grid (VTK file formats, "Parallel File
+  // Formats"): the arrays' names and types, then the pieces by file.
+  std::string xml;
+  xml += "<?xml version=\"1.0\"?>\n";
+  xml += "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n";
+  xml += "  <PUnstructuredGrid GhostLevel=\"0\">\n";
+  auto arrays = [&](const char* tag, const std::vector<FrameArray>& list) {
+    xml += std::string("    <") + tag + ">\n";
+    for (const FrameArray& a : list) {
+      xml += "      <PDataArray type=\"Float64\" Name=\"";
+      xml_attribute_escape(xml, a.name);
+      xml += "\" NumberOfComponents=\"" + std::to_string(a.components) + "\"/>\n";
+    }
+    xml += std::string("    </") + tag + ">\n";
+  };
+  arrays("PPointData", layout.point_data);
+  arrays("PCellData", layout.cell_data);
+  xml += "    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n"
+         "    </PPoints>\n";
+  for (const std::string& p : pieces) {
+    xml += "    <Piece Source=\"";
+    xml_attribute_escape(xml, p);
+    xml += "\"/>\n";
+  }
+  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  atomic_write_text(path, xml);
+}
+
 void atomic_write_text(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   const PendingTmp pending(tmp);

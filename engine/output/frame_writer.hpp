@@ -52,6 +52,12 @@ struct FrameData {
 // The file: appended raw binary, LZ4, UInt64 headers, Int64 ids.
 void write_vtu(const std::string& path, const FrameData& frame);
 
+// Writes `path`, a .pvtu naming `pieces` (.vtu files relative to its
+// folder, each written by write_vtu with the arrays of `layout`: their
+// names and components; its values are not read). Throws OutputError.
+void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
+                const FrameData& layout);
+
 struct PvdEntry {
   double time = 0.0;
   std::string file;  // relative to the .pvd's folder

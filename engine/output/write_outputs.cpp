@@ -121,7 +121,7 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet)
   end_time_ = m.def.end_time;
   interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
   frames_total_ = m.def.output.frames;
-  for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f);
+  fields_ = frame_fields(m);
   start_ = last_progress_ = std::chrono::steady_clock::now();
 }
 
@@ -133,7 +133,7 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet,
   end_time_ = m.def.end_time;
   interval_ = m.def.output.history_interval > 0 ? m.def.output.history_interval : end_time_ / 200;
   frames_total_ = m.def.output.frames;
-  for (const std::string& f : m.def.output.fields) fields_ |= field_bit(f);
+  fields_ = frame_fields(m);
   start_ = last_progress_ = std::chrono::steady_clock::now();
   rows_ = resume.rows;
   frames_written_ = resume.frames_written;
@@ -383,10 +383,16 @@ std::vector<double>& array_at(std::vector<FrameArray>& arrays, std::size_t& k, c
 
 }  // namespace
 
-void OutputWriter::fill_frame(const StepView& sim, int bi, FrameData& fd) const {
+unsigned frame_fields(const Model& m) {
+  unsigned fields = 0;
+  for (const std::string& f : m.def.output.fields) fields |= field_bit(f);
+  return fields;
+}
+
+void fill_body_frame(const StepView& sim, int bi, unsigned fields, FrameData& fd) {
   const Model& m = sim.model();
   const Body& body = m.bodies[bi];
-  auto wants = [&](FrameField f) { return (fields_ & f) != 0; };
+  auto wants = [&](FrameField f) { return (fields & f) != 0; };
   const int i0 = body.first_node, n = body.node_count;
   const auto points = static_cast<std::size_t>(n);
   // Copies only, node by node and element by element: filled in parallel
@@ -565,6 +571,19 @@ void OutputWriter::fill_frame(const StepView& sim, int bi, FrameData& fd) const 
   fd.field_strings.assign(1, {"body", body.name});
 }
 
+std::string piece_name(const std::string& body, const std::string& index, int rank) {
+  char r[16];
+  std::snprintf(r, sizeof r, "%04d", rank);
+  return body + "_" + index + "_" + r + ".vtu";
+}
+
+void OutputWriter::write_pieces(int ranks, std::vector<FrameData> layout) {
+  pieces_ = ranks;
+  piece_layout_ = std::move(layout);
+}
+
+bool OutputWriter::frames_left() const { return frames_written_ < frames_total_; }
+
 void OutputWriter::frame(const StepView& sim) {
   const Model& m = sim.model();
   // The frame before this one must be on disk before its buffers are
@@ -574,7 +593,7 @@ void OutputWriter::frame(const StepView& sim) {
   std::vector<std::pair<int, std::string>> bodies;  // index, name
   for (int bi = 0; bi < static_cast<int>(m.bodies.size()); ++bi) {
     if (m.bodies[bi].node_count == 0) continue;
-    fill_frame(sim, bi, frame_data_[static_cast<std::size_t>(bi)]);
+    if (pieces_ == 0) fill_body_frame(sim, bi, fields_, frame_data_[static_cast<std::size_t>(bi)]);
     bodies.emplace_back(bi, m.bodies[bi].name);
   }
   char idx[16];
@@ -589,9 +608,20 @@ void OutputWriter::frame(const StepView& sim) {
                                                    t = sim.times().t, index = std::string(idx)] {
     const auto began = std::chrono::steady_clock::now();
     for (const auto& [bi, name] : bodies) {
-      const std::string file = "frames/" + name + "_" + index + ".vtu";
-      write_vtu((fs::path(dir_) / file).string(), frame_data_[static_cast<std::size_t>(bi)]);
-      pvd_[bi].add(t, file);
+      if (pieces_ > 0) {
+        // On MPI ranks: the ranks' pieces, written by each
+        // (ranks/frame_pieces.cpp), joined by a .pvtu.
+        const std::string file = "frames/" + name + "_" + index + ".pvtu";
+        std::vector<std::string> sources;
+        for (int r = 0; r < pieces_; ++r) sources.push_back(piece_name(name, index, r));
+        write_pvtu((fs::path(dir_) / file).string(), sources,
+                   piece_layout_[static_cast<std::size_t>(bi)]);
+        pvd_[bi].add(t, file);
+      } else {
+        const std::string file = "frames/" + name + "_" + index + ".vtu";
+        write_vtu((fs::path(dir_) / file).string(), frame_data_[static_cast<std::size_t>(bi)]);
+        pvd_[bi].add(t, file);
+      }
       pvd_[bi].write();
     }
     // Read by the step's thread only after flush() (the future's get()

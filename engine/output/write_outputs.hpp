@@ -69,6 +69,14 @@ class OutputWriter {
   void write(const StepView& sim, bool final);
   // Whether write(sim, final) at time t writes a history row, a frame.
   std::pair<bool, bool> due(double t, bool final) const;
+  // Whether frames remain to be written (write_last writes one).
+  bool frames_left() const;
+  // On MPI ranks (issue 17): each rank writes its piece of a frame,
+  // frames/BODY_NNNNNN_RRRR.vtu (ranks/frame_pieces.hpp); this writer
+  // then writes frames/BODY_NNNNNN.pvtu, which names them, in their place,
+  // and lists it in the .pvd. `layout`: per body, a FrameData whose arrays
+  // (names, components) the pieces have.
+  void write_pieces(int ranks, std::vector<FrameData> layout);
   // After write(sim, false) at an interrupted run's last step: the row and
   // the frame at t^n that write() did not just write (a frame only while
   // the run has frames left to write).
@@ -94,7 +102,6 @@ class OutputWriter {
  private:
   void history_row(const StepView& sim);
   void frame(const StepView& sim);
-  void fill_frame(const StepView& sim, int body, FrameData& fd) const;
   void progress(const StepView& sim);
 
   std::string dir_;
@@ -110,6 +117,8 @@ class OutputWriter {
   bool resumed_ = false;                  // opened by the resume constructor
   bool wrote_row_ = false, wrote_frame_ = false;  // by the last write()
   unsigned fields_ = 0;
+  int pieces_ = 0;                       // write_pieces: the ranks (0: one process)
+  std::vector<FrameData> piece_layout_;  // write_pieces: per body
   std::string row_;  // the history row being written (keeps its capacity)  // output.fields, one
                      // bit each (write_outputs.cpp)
   std::chrono::steady_clock::time_point start_, last_progress_;
@@ -123,6 +132,13 @@ class OutputWriter {
   double frame_thread_seconds_ = 0;
   std::future<void> pending_frame_;
 };
+
+// output.fields as the bits fill_body_frame takes.
+unsigned frame_fields(const Model& m);
+// The frame of body `body` at t^n (points, cells and the fields asked).
+void fill_body_frame(const StepView& sim, int body, unsigned fields, FrameData& fd);
+// A rank's piece of a frame on MPI ranks: BODY_NNNNNN_RRRR.vtu.
+std::string piece_name(const std::string& body, const std::string& index, int rank);
 
 // The history header columns of a model (SCENE.md "Outputs").
 std::vector<std::string> history_columns(const Model& m);

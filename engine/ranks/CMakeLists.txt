@@ -1,6 +1,6 @@
 # ranks/: the model divided between MPI ranks (issue 17): the METIS partition.
-add_library(impact_ranks STATIC partition.cpp exchange_plan.cpp local_model.cpp)
-target_link_libraries(impact_ranks PUBLIC impact_model PRIVATE METIS::metis TBB::tbb impact_warnings)
+add_library(impact_ranks STATIC partition.cpp exchange_plan.cpp local_model.cpp frame_pieces.cpp)
+target_link_libraries(impact_ranks PUBLIC impact_model impact_output PRIVATE METIS::metis TBB::tbb impact_warnings)
 # The MPI parts, where MPI is built (IMPACT_MPI): the exchange, the
 # coupling of a rank's Simulation to the others and `mpirun impact run`.
 if(IMPACT_MPI)

@@ -1,6 +1,8 @@
 // mpi_coupling.hpp: a rank's Simulation joined to the others over MPI.
 #include "ranks/mpi_coupling.hpp"
 
+#include "ranks/frame_pieces.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <climits>
@@ -206,12 +208,16 @@ void MpiCoupling::sum_energies(const Model& m, const StepTimes& st, std::vector<
   flags = unpack_flags(&bcast_[nb * E]);
 }
 
+void MpiCoupling::write_frame_pieces(const StepView& local, const std::string& dir) {
+  impact::write_frame_pieces(lm_, local, dir, frames_++);
+}
+
 void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
-                                 const std::vector<Vec3>& impulses, double dt_n, bool frame) {
+                                 const std::vector<Vec3>& impulses, double dt_n) {
   const CommTimer timed(gather_seconds_);
-  // Nodes: the owned ones in increasing global order, then (a frame) the
-  // rank's elements in batch and element order, then its owned nodes'
-  // contacts (pair, global node, normal force, tangential force).
+  // Nodes: the owned ones in increasing global order, then its owned
+  // nodes' contacts against surfaces (pair, global node, normal force,
+  // tangential force).
   send_.clear();
   for (int i = 0; i < static_cast<int>(lm_.global_node.size()); ++i) {
     if (!lm_.owned[i]) continue;
@@ -219,19 +225,6 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
       send_.insert(send_.end(), a[i].data(), a[i].data() + 3);
     });
   }
-  if (frame)
-    for (const ElementBatch& b : m.batches) {
-      if (b.rigid) continue;
-      const std::size_t ss = b.size() > 0 ? b.state.size() / b.size() : 0;
-      for (int e = 0; e < b.size(); ++e) {
-        for (int q = 0; q < b.points; ++q) {
-          const Vec6& s = b.stress[static_cast<std::size_t>(e) * b.points + q];
-          send_.insert(send_.end(), s.data(), s.data() + 6);
-        }
-        send_.insert(send_.end(), b.state.begin() + static_cast<std::ptrdiff_t>(e * ss),
-                     b.state.begin() + static_cast<std::ptrdiff_t>((e + 1) * ss));
-      }
-    }
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const ContactPoint& cp = contacts[k];
     // A pair against a surface has its contacts divided between the ranks;
@@ -276,24 +269,6 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
       f[g] = Vec3(all[a], all[a + 1], all[a + 2]);
       a += 3;
     });
-  }
-  if (frame) {
-    int global = 0;
-    for (ElementBatch& b : w.batches) {
-      const std::size_t ss = b.size() > 0 ? b.state.size() / b.size() : 0;
-      for (int e = 0; e < b.size(); ++e, ++global) {
-        if (b.rigid) continue;
-        std::size_t& a = at[static_cast<std::size_t>(lm_.element_rank[global])];
-        for (int q = 0; q < b.points; ++q) {
-          Vec6& s = b.stress[static_cast<std::size_t>(e) * b.points + q];
-          std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(a), 6, s.data());
-          a += 6;
-        }
-        std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(a), ss,
-                    b.state.begin() + static_cast<std::ptrdiff_t>(e * ss));
-        a += ss;
-      }
-    }
   }
   // The contacts against surfaces, sorted by pair then slave node as one
   // process has them (solve_contacts.cpp; one a node and pair), summed per

@@ -7,10 +7,11 @@
 //   and its terms in divided leaves (ranks/local_model.hpp), which rank 0
 //   adds in the one-process order; one MPI_Bcast of the bodies' sums and
 //   the step's flags back.
-// - gather_outputs: when a history row or a frame is due, one MPI_Gatherv
-//   of the owned nodes' state (and, for a frame, the elements' stresses
-//   and material states) into rank 0's whole model, and of the contacts'
-//   forces, which rank 0 sums per pair in the one-process contact order.
+// - gather_outputs: when a history row is due, one MPI_Gatherv of the
+//   owned nodes' state into rank 0's whole model, and of the contacts'
+//   forces against surfaces, which rank 0 sums per pair in the
+//   one-process contact order.
+// - write_frame_pieces: no communication; each rank writes its pieces.
 #pragma once
 
 #include <mpi.h>
@@ -41,7 +42,8 @@ class MpiCoupling final : public RankCoupling {
   // Rank 0: the whole model the outputs are written from.
   void keep_output_model(std::unique_ptr<Model> whole) { whole_ = std::move(whole); }
   void gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
-                      const std::vector<Vec3>& impulses, double dt_n, bool frame) override;
+                      const std::vector<Vec3>& impulses, double dt_n) override;
+  void write_frame_pieces(const StepView& local, const std::string& dir) override;
   int global_node_id(int local) const override { return lm_.global_node[local]; }
   std::pair<int, int> body_node(int global) const override;
   double initial_energy() const override { return lm_.initial_energy; }
@@ -61,6 +63,7 @@ class MpiCoupling final : public RankCoupling {
   std::vector<int> counts_, displs_;
   double comm_seconds_ = 0, bytes_sent_ = 0;  // the step's collectives
   double gather_seconds_ = 0;                 // gathering the outputs to rank 0
+  int frames_ = 0;                            // frames written
 };
 
 }  // namespace impact

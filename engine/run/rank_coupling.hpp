@@ -13,6 +13,7 @@
 #include "contact/contact.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
+#include "output/write_outputs.hpp"
 #include "step/energy_terms.hpp"
 
 namespace impact {
@@ -26,6 +27,7 @@ struct RankStepFlags {
   int sweeps = 0;          // the contact solve's most sweeps
   bool unconverged = false;
   bool row_due = false, frame_due = false;  // rank 0's output schedule (OutputWriter::due)
+  bool frames_left = false;                 // rank 0's: frames remain (an interrupted run's last)
 };
 
 class RankCoupling {
@@ -47,12 +49,14 @@ class RankCoupling {
   // Rank 0: the whole model, which the outputs are written from (history
   // rows, frames, the summary); null on the other ranks.
   virtual const Model* output_model() const = 0;
-  // Collective, when an output is due: rank 0's output model gets the
+  // Collective, when a history row is due: rank 0's output model gets the
   // state at t^n of every node and the pairs' force sums from the
-  // contacts' impulses over dt_n (with `frame`, also the elements'
-  // stresses and material states).
+  // contacts' impulses over dt_n.
   virtual void gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
-                              const std::vector<Vec3>& impulses, double dt_n, bool frame) = 0;
+                              const std::vector<Vec3>& impulses, double dt_n) = 0;
+  // When a frame is due, on every rank: its pieces of the frame from its
+  // model (ranks/frame_pieces.hpp) into DIR/frames. Throws OutputError.
+  virtual void write_frame_pieces(const StepView& local, const std::string& dir) = 0;
   // A node of this rank's model: its id in the whole model.
   virtual int global_node_id(int local) const = 0;
   // A node of the whole model (global id): its body and index in the body.

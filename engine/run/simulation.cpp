@@ -392,6 +392,7 @@ bool Simulation::step() {
       const auto [row, frame] = writer_->due(st.t, final);
       flags_.row_due = row;
       flags_.frame_due = frame;
+      flags_.frames_left = writer_->frames_left();
     }
     rc->sum_energies(model_, st, energy_sums_, flags_);
     signal = flags_.signal;
@@ -419,13 +420,17 @@ bool Simulation::step() {
   // output of a step is at the one time level t^n (positions, v^n, energies).
   // Interrupted: the outputs due now, then the row and frame of t^n if they
   // were not due (the checkpoint keeps the counters without those).
-  // One rank's share: rank 0 writes from the whole model, into which every
-  // rank's nodes are gathered when an output is due (an interrupted run
-  // writes a row and a frame).
-  if (options_.ranks && (flags_.row_due || flags_.frame_due || signal != 0))
-    options_.ranks->gather_outputs(model_, contacts_, contact_workspace_.impulses,
-                                   st.dt_n > 0 ? st.dt_n : st.dt_next,
-                                   flags_.frame_due || signal != 0);
+  // One rank's share: rank 0 writes the history from the whole model, into
+  // which every rank's nodes are gathered when a row is due; each rank
+  // writes its pieces of a frame (an interrupted run writes a row and a
+  // frame).
+  if (RankCoupling* rc = options_.ranks) {
+    if (flags_.row_due || signal != 0)
+      rc->gather_outputs(model_, contacts_, contact_workspace_.impulses,
+                         st.dt_n > 0 ? st.dt_n : st.dt_next);
+    if (options_.write && (flags_.frame_due || (signal != 0 && flags_.frames_left)))
+      rc->write_frame_pieces(StepView{model_, times_, energies_}, output_dir());
+  }
   const Model& written = options_.ranks && options_.ranks->output_model()
                              ? *options_.ranks->output_model()
                              : model_;
@@ -549,6 +554,16 @@ RunResult Simulation::run() {
                     ? std::make_unique<OutputWriter>(*whole, output_dir(), options_.quiet, *resume_)
                     : std::make_unique<OutputWriter>(*whole, output_dir(), options_.quiet);
       writer_->open_history(*whole);
+      if (rc) {
+        // Frames in pieces, one a rank (ranks/frame_pieces.hpp): their
+        // arrays as this rank's pieces have them.
+        std::vector<FrameData> layout(model_.bodies.size());
+        const StepView local{model_, times_, energies_};
+        for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b)
+          if (model_.bodies[b].type != BodyType::surface)
+            fill_body_frame(local, b, frame_fields(model_), layout[b]);
+        writer_->write_pieces(rc->ranks(), std::move(layout));
+      }
     }
   } catch (const OutputError& e) {
     output_failed(e);

@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """One scene run as one process (--threads 1 and 2) and under mpiexec on
-N ranks (issue 17): history.csv and every frame file must be byte-identical,
-and summary.json the same but for what describes the run rather than its
-result (wall time, threads, ranks, cost per element-cycle, the profile).
-Fails naming the first difference.
+N ranks (issue 17): history.csv must be byte-identical; each frame's
+pieces, merged (VTK's reader of the .pvtu), the one-process frame: the same
+cells with the same cell data and the same points with the same point data,
+bit for bit (a point shared by pieces in each, alike), at the .pvd's
+times; summary.json the same but for what describes the run rather than
+its result (wall time, threads, ranks, cost per element-cycle, the
+profile, the communication). Fails naming the first difference.
 
 With --refused TEXT: the run under mpiexec must instead exit 2 with TEXT
 in its error and write nothing.
@@ -18,6 +21,11 @@ import pathlib
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPUnstructuredGridReader, vtkXMLUnstructuredGridReader
 
 # What differs between runs of one result: how long, on what, at what cost.
 RUN_KEYS = {"wall_seconds", "threads", "ranks", "us_per_element_cycle", "profile",
@@ -38,25 +46,81 @@ def first_difference(a, b):
     return f"{len(la)} lines against {len(lb)}"
 
 
+def read_grid(path):
+    reader = (vtkXMLPUnstructuredGridReader() if path.suffix == ".pvtu"
+              else vtkXMLUnstructuredGridReader())
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def frame_tables(path):
+    """A frame as {point position bytes: point data bytes} and {sorted cell
+    point positions: cell data bytes}; a point seen twice must agree."""
+    g = read_grid(path)
+    n = g.GetNumberOfPoints()
+    pts = vtk_to_numpy(g.GetPoints().GetData()) if n else np.zeros((0, 3))
+    pd = [vtk_to_numpy(g.GetPointData().GetArray(k)).reshape(n, -1)
+          for k in range(g.GetPointData().GetNumberOfArrays())]
+    cd = [vtk_to_numpy(g.GetCellData().GetArray(k)).reshape(g.GetNumberOfCells(), -1)
+          for k in range(g.GetCellData().GetNumberOfArrays())]
+    names = ([g.GetPointData().GetArrayName(k) for k in range(len(pd))],
+             [g.GetCellData().GetArrayName(k) for k in range(len(cd))])
+    points, cells, clash = {}, {}, 0
+    for i in range(n):
+        key = pts[i].tobytes()
+        value = b"".join(a[i].tobytes() for a in pd)
+        clash += key in points and points[key] != value
+        points[key] = value
+    ids = vtk_to_numpy(g.GetCells().GetConnectivityArray()) if g.GetNumberOfCells() else []
+    offsets = vtk_to_numpy(g.GetCells().GetOffsetsArray()) if g.GetNumberOfCells() else []
+    for c in range(g.GetNumberOfCells()):
+        key = tuple(sorted(pts[j].tobytes() for j in ids[offsets[c]:offsets[c + 1]]))
+        cells[key] = b"".join(a[c].tobytes() for a in cd)
+    return names, points, cells, clash, g.GetNumberOfCells()
+
+
+def pvd_entries(path):
+    return [(d.get("timestep"), pathlib.Path(d.get("file")).stem)
+            for d in ET.parse(path).getroot().iter("DataSet")]
+
+
+def compare_frames(ref, other, label):
+    problems, count = [], 0
+    for pvd in sorted(ref.glob("*.pvd")):
+        e1, e2 = pvd_entries(pvd), pvd_entries(other / pvd.name)
+        if e1 != e2:
+            problems.append(f"{pvd.name}: times or frames differ ({label}): {e1} against {e2}")
+            continue
+        for _, stem in e1:
+            a = frame_tables(ref / "frames" / (stem + ".vtu"))
+            b = frame_tables(other / "frames" / (stem + ".pvtu"))
+            count += 1
+            if a[0] != b[0]:
+                problems.append(f"frames/{stem}: arrays {a[0]} against {b[0]} ({label})")
+            elif a[1] != b[1]:
+                problems.append(f"frames/{stem}: the points or their data differ ({label})")
+            elif a[2] != b[2] or a[4] != b[4]:
+                problems.append(f"frames/{stem}: the cells ({a[4]} against {b[4]}) or their data "
+                                f"differ ({label})")
+            elif b[3]:
+                problems.append(f"frames/{stem}: {b[3]} shared points differ between pieces")
+    return problems, count
+
+
 def compare(ref, other, label):
     problems = []
     h1, h2 = ref / "history.csv", other / "history.csv"
     if not filecmp.cmp(h1, h2, shallow=False):
         problems.append(f"history.csv differs ({label}), {first_difference(h1, h2)}")
-    f1 = sorted(p.name for p in (ref / "frames").iterdir())
-    f2 = sorted(p.name for p in (other / "frames").iterdir())
-    if f1 != f2:
-        problems.append(f"frames differ in their files ({label}): {f1} against {f2}")
-    else:
-        for name in f1:
-            if not filecmp.cmp(ref / "frames" / name, other / "frames" / name, shallow=False):
-                problems.append(f"frames/{name} differs ({label})")
+    p, frames = compare_frames(ref, other, label)
+    problems += p
     s1 = json.loads((ref / "summary.json").read_text())
     s2 = json.loads((other / "summary.json").read_text())
     for k in sorted(set(s1) | set(s2)):
         if k not in RUN_KEYS and s1.get(k) != s2.get(k):
             problems.append(f"summary.json {k} differs ({label}): {s1.get(k)} against {s2.get(k)}")
-    return problems, len(f1)
+    return problems, frames
 
 
 def main():
@@ -105,7 +169,7 @@ def main():
         if problems:
             print("\n".join(problems))
             sys.exit(1)
-        print(f"{a.scene}: {label}: history.csv ({rows} rows), {frames} frame files and "
+        print(f"{a.scene}: {label}: history.csv ({rows} rows), {frames} merged frames and "
               f"summary.json identical to --threads 1 and 2 ({summary['steps']} steps)")
 
 
