@@ -561,7 +561,26 @@ int run_scene(const Args& a, std::ostream& out, std::ostream& err, bool on_ranks
             << ": give no --out, or the same folder\n";
         return 2;
       }
-      sim->resume(a.resume);
+#ifdef IMPACT_MPI
+      if (on_ranks) {
+        // Every rank resumes from its checkpoint, all of one step, or none.
+        std::string why;
+        try {
+          sim->resume(a.resume);
+        } catch (const CheckpointError& e) {
+          why = e.what();
+        }
+        if (!coupling->agree(why.empty() ? sim->times().step : -1)) {
+          err << "impact: cannot resume: "
+              << (why.empty() ? "the ranks' checkpoints in " + a.resume +
+                                    " are not all of one step, or another rank's cannot be read"
+                              : why)
+              << "; nothing written\n";
+          return 2;
+        }
+      } else
+#endif
+        sim->resume(a.resume);
     }
   } catch (const CheckpointError& e) {
     err << "impact: cannot resume: " << e.what() << "; nothing written\n";
@@ -641,11 +660,6 @@ int run_command(const Args& a, std::ostream& out, std::ostream& err) {
   const int launched = launcher_processes();
   if (a.command != "run" || launched == 1) return run_scene(a, out, err, false);
 #ifdef IMPACT_MPI
-  if (!a.resume.empty()) {
-    err << "impact: --resume under mpirun: checkpoints are not yet written per rank; resume as "
-           "one process (impact run --resume DIR); nothing written\n";
-    return 2;
-  }
   // `mpirun -np N impact run` (issue 17): this process runs one rank's
   // share; rank 0 alone writes and reports.
   const MpiSession mpi;

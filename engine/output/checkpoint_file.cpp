@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -18,6 +19,12 @@ std::string errno_text() { return std::strerror(errno); }
 
 std::string checkpoint_path(const std::string& dir) {
   return (fs::path(dir) / "checkpoint.bin").string();
+}
+
+std::string checkpoint_path(const std::string& dir, int rank) {
+  char name[32];
+  std::snprintf(name, sizeof name, "checkpoint_%04d.bin", rank);
+  return (fs::path(dir) / name).string();
 }
 
 CheckpointFileSink::CheckpointFileSink(std::string path)

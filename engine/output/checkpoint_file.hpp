@@ -16,6 +16,8 @@ namespace impact {
 
 // The checkpoint's name in an output folder.
 std::string checkpoint_path(const std::string& dir);
+// On MPI ranks (issue 17): rank `rank`'s, DIR/checkpoint_RRRR.bin.
+std::string checkpoint_path(const std::string& dir, int rank);
 
 // Writes `path` through the temporary name; commit() flushes, syncs and
 // renames. Throws OutputError naming the path on any failure (a full disk),

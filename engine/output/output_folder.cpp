@@ -39,14 +39,31 @@ bool is_top_output(std::string_view name) {
   const std::string_view n = final_name(name);
   if (n == "history.csv" || n == "summary.json" || n == "history.png" || n == "checkpoint.bin")
     return true;
+  // checkpoint_RRRR.bin: a rank's, on MPI ranks (issue 17).
+  if (n.size() == 19 && n.substr(0, 11) == "checkpoint_" && ends_with(n, ".bin") &&
+      std::all_of(n.begin() + 11, n.begin() + 15, [](char c) { return c >= '0' && c <= '9'; }))
+    return true;
   return ends_with(n, ".pvd") && is_body_name(n.substr(0, n.size() - 4));
 }
 
-// NAME_NNNNNN.vtu
+bool all_digits(std::string_view s) {
+  return std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// NAME_NNNNNN.vtu; on MPI ranks (issue 17) NAME_NNNNNN.pvtu and its
+// pieces NAME_NNNNNN_RRRR.vtu.
 bool is_frame(std::string_view name) {
   std::string_view n = final_name(name);
-  if (!ends_with(n, ".vtu")) return false;
-  n.remove_suffix(4);
+  if (ends_with(n, ".pvtu")) {
+    n.remove_suffix(5);
+  } else if (ends_with(n, ".vtu")) {
+    n.remove_suffix(4);
+    if (n.size() > 5 && n[n.size() - 5] == '_' && all_digits(n.substr(n.size() - 4)) &&
+        n.size() >= 13 && n[n.size() - 12] == '_' && all_digits(n.substr(n.size() - 11, 6)))
+      n.remove_suffix(5);  // a piece: the frame it is of
+  } else {
+    return false;
+  }
   if (n.size() < 8 || n[n.size() - 7] != '_') return false;
   const std::string_view digits = n.substr(n.size() - 6);
   return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&

@@ -161,9 +161,11 @@ OutputWriter::OutputWriter(const Model& m, const std::string& dir, bool quiet,
     for (int k = frames_written_; k < frames_total_; ++k) {
       char idx[16];
       std::snprintf(idx, sizeof idx, "%06d", k);
-      const fs::path f = fs::path(dir) / "frames" / (m.bodies[b].name + "_" + idx + ".vtu");
-      fs::remove(f, ec);
-      if (ec) throw OutputError(f.string() + ": cannot remove: " + ec.message());
+      for (const char* ext : {".vtu", ".pvtu"}) {  // .pvtu: on MPI ranks (write_pieces)
+        const fs::path f = fs::path(dir) / "frames" / (m.bodies[b].name + "_" + idx + ext);
+        fs::remove(f, ec);
+        if (ec) throw OutputError(f.string() + ": cannot remove: " + ec.message());
+      }
     }
     if (m.bodies[b].node_count > 0) pvd_[b].write();
   }

@@ -40,7 +40,6 @@ std::string ranks_unsupported(const Model& m) {
   for (const ContactPair& c : m.contacts)
     if (c.penalty && c.kind != ContactPair::Kind::bodies)
       return "penalty contact against a surface or a ball (the contact '" + c.name + "')";
-  if (m.def.output.checkpoint_interval > 0) return "checkpoints (output.checkpoint_interval)";
   return {};
 }
 

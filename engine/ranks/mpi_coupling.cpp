@@ -310,6 +310,13 @@ void MpiCoupling::communication(long steps, double& seconds, double& bytes_per_s
   bytes_per_step = steps > 0 ? bytes / static_cast<double>(steps) : 0.0;
 }
 
+bool MpiCoupling::agree(long value) {
+  long lo = 0, hi = 0;
+  MPI_Allreduce(&value, &lo, 1, MPI_LONG, MPI_MIN, comm_);
+  MPI_Allreduce(&value, &hi, 1, MPI_LONG, MPI_MAX, comm_);
+  return lo == hi && lo >= 0;
+}
+
 bool MpiCoupling::all(bool ok) {
   int mine = ok ? 1 : 0, every = 0;
   MPI_Allreduce(&mine, &every, 1, MPI_INT, MPI_LAND, comm_);

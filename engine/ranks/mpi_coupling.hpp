@@ -48,6 +48,10 @@ class MpiCoupling final : public RankCoupling {
   std::pair<int, int> body_node(int global) const override;
   double initial_energy() const override { return lm_.initial_energy; }
   bool all(bool ok) override;
+  // Whether every rank's `value` is the same and not negative.
+  bool agree(long value);
+  int frames_written() const override { return frames_; }
+  void set_frames_written(int frames) override { frames_ = frames; }
   void communication(long steps, double& seconds, double& bytes_per_step,
                      double& gather_seconds) override;
   [[noreturn]] void abort(int code) override;

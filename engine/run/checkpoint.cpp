@@ -30,7 +30,8 @@ constexpr char kMagic[9] = "IMPACTCK";
 // Raised when the layout of a checkpoint changes (the build id changes with
 // every commit anyway; this guards uncommitted builds).
 // 2: erosion (live elements, damage, the eroded sink); 3: rod nodes' rotations.
-constexpr std::uint32_t kFormat = 4;
+// 5: the ranks (issue 17).
+constexpr std::uint32_t kFormat = 5;
 
 // The run's scalars that carry from one step to the next.
 struct RunState {
@@ -76,9 +77,20 @@ class CountingSink : public ByteSink {
 
 }  // namespace
 
+std::string Simulation::checkpoint_file(const std::string& dir) const {
+  return options_.ranks ? checkpoint_path(dir, options_.ranks->rank()) : checkpoint_path(dir);
+}
+
+OutputWriter::Counters Simulation::writer_counters() {
+  if (writer_) return writer_->counters();
+  OutputWriter::Counters none;
+  none.pvd.resize(model_.bodies.size());
+  return none;
+}
+
 void Simulation::save_checkpoint(const OutputWriter::Counters& counters) {
   if (fingerprint_ == 0) fingerprint_ = model_fingerprint(model_);
-  CheckpointFileSink out(checkpoint_path(writer_->dir()));
+  CheckpointFileSink out(checkpoint_file(output_dir()));
   write_checkpoint(out, counters);
   out.commit();
 }
@@ -97,6 +109,11 @@ void Simulation::write_checkpoint(ByteSink& out, const OutputWriter::Counters& c
   out.put_string(IMPACT_BUILD_ID);
   out.put(fingerprint_);
   out.put_string(scene_and_overrides(model_.def));
+  // On MPI ranks: which rank of how many, and the frames its pieces count.
+  out.tag("RANKS   ");
+  out.put(options_.ranks ? options_.ranks->ranks() : 1);
+  out.put(options_.ranks ? options_.ranks->rank() : 0);
+  out.put(options_.ranks ? options_.ranks->frames_written() : 0);
   out.tag("RUN     ");
   const Energies& e = energies_;
   out.put(RunState{times_,
@@ -129,7 +146,7 @@ void Simulation::write_checkpoint(ByteSink& out, const OutputWriter::Counters& c
 }
 
 void Simulation::resume(const std::string& dir) {
-  CheckpointFileSource in(checkpoint_path(dir));
+  CheckpointFileSource in(checkpoint_file(dir));
   char magic[8];
   if (in.remaining() < 8) in.fail("not an impact checkpoint (too short)");
   in.read(magic, 8);
@@ -149,6 +166,14 @@ void Simulation::resume(const std::string& dir) {
             scene_and_overrides(model_.def) + " (" + hex(fingerprint_) +
             "); resume with the same scene file, unchanged, the same --set options and the "
             "same meshes");
+  in.expect("RANKS   ");
+  const int ranks = in.get<int>(), rank = in.get<int>(), frames = in.get<int>();
+  const int my_ranks = options_.ranks ? options_.ranks->ranks() : 1;
+  if (ranks != my_ranks || rank != (options_.ranks ? options_.ranks->rank() : 0))
+    in.fail("written by rank " + std::to_string(rank) + " of a run on " + std::to_string(ranks) +
+            " MPI rank" + (ranks == 1 ? "" : "s") + "; resume it " +
+            (ranks == 1 ? std::string("as one process") : "with mpirun -np " + std::to_string(ranks)));
+  if (options_.ranks) options_.ranks->set_frames_written(frames);
   in.expect("RUN     ");
   const auto r = in.get<RunState>();
   Energies& e = energies_;

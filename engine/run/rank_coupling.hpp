@@ -66,6 +66,9 @@ class RankCoupling {
   // step for it, and the largest rank's seconds gathering outputs to rank 0.
   virtual void communication(long steps, double& seconds, double& bytes_per_step,
                              double& gather_seconds) = 0;
+  // The frames written so far (checkpoints: the pieces' numbering).
+  virtual int frames_written() const = 0;
+  virtual void set_frames_written(int frames) = 0;
   // Whether every rank's `ok` is true.
   virtual bool all(bool ok) = 0;
   // Ends every rank's process with `code` (rank 0 could not write an

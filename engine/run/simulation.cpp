@@ -440,6 +440,8 @@ bool Simulation::step() {
     writer_->write(view, false);
     stop_counters = std::make_unique<OutputWriter::Counters>(writer_->counters());
     writer_->write_last(view);
+  } else if (options_.ranks && signal != 0 && !final) {
+    stop_counters = std::make_unique<OutputWriter::Counters>(writer_counters());  // no writer here
   } else if (writer_) {
     writer_->write(view, final);
   }
@@ -470,7 +472,7 @@ bool Simulation::step() {
       st.t >= (checkpoints_ + 1) * model_.def.output.checkpoint_interval * (1 - 1e-12)) {
     while (st.t >= (checkpoints_ + 1) * model_.def.output.checkpoint_interval * (1 - 1e-12))
       ++checkpoints_;
-    save_checkpoint(writer_->counters());
+    save_checkpoint(writer_counters());
     lap(6);
   }
   return true;

@@ -107,7 +107,15 @@ class Simulation {
   // as they were after this step's regular outputs.
   void save_checkpoint(const OutputWriter::Counters& counters);
   void write_checkpoint(ByteSink& out, const OutputWriter::Counters& counters) const;
-  bool checkpointing() const { return writer_ && model_.def.output.checkpoint_interval > 0; }
+  // Every rank writes its checkpoint (rank 0 alone has a writer).
+  bool checkpointing() const {
+    return (writer_ || (options_.ranks && options_.write)) &&
+           model_.def.output.checkpoint_interval > 0;
+  }
+  // DIR/checkpoint.bin, or on MPI ranks DIR/checkpoint_RRRR.bin.
+  std::string checkpoint_file(const std::string& dir) const;
+  // The writer's counters, or none on an MPI rank without a writer.
+  OutputWriter::Counters writer_counters();
 
   Model model_;
   RunOptions options_;

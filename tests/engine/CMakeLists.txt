@@ -125,6 +125,19 @@ if(IMPACT_MPI)
   impact_ranks_test(block_on_block_friction_2 tests/engine/ranks/block_on_block.yaml 2 1)
   impact_ranks_test(block_on_block_friction_3x2 tests/engine/ranks/block_on_block.yaml 3 2)
   impact_ranks_test(rigid_ball_on_plate_2 demos/rigid/ball_on_plate.yaml 2 1 end_time=40e-6)
+  # Checkpoints per rank: the ranked run's folder resumed from its last
+  # checkpoints gives the same outputs; another rank count is refused.
+  add_test(NAME ranks_resume_bar_2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
+            $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/demos/bar/bar.yaml 2
+            --resume --set output.checkpoint_interval=2.5e-5)
+  add_test(NAME ranks_resume_block_on_block_3
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
+            $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR}/tests/engine/ranks/block_on_block.yaml 3
+            --resume --set output.checkpoint_interval=1.5e-5)
+  set_tests_properties(ranks_resume_bar_2 ranks_resume_block_on_block_3 PROPERTIES LABELS mpi
+                       PROCESSORS 2)
   # What the first version does not divide: refused, exit 2, nothing written.
   add_test(NAME ranks_refuses_erosion
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py

@@ -9,7 +9,11 @@ its result (wall time, threads, ranks, cost per element-cycle, the
 profile, the communication). Fails naming the first difference.
 
 With --refused TEXT: the run under mpiexec must instead exit 2 with TEXT
-in its error and write nothing.
+in its error and write nothing. With --resume (a scene with
+output.checkpoint_interval): the ranked run's folder is copied and resumed
+under mpiexec from the last checkpoints it left (checkpoint_RRRR.bin), and
+that folder too must match; so must a resume on another number of ranks
+be refused.
 
 Usage: compare_ranks.py IMPACT MPIEXEC SCENE RANKS [--threads-per-rank T]
                         [--set KEY=VALUE ...] [--refused TEXT]"""
@@ -132,6 +136,7 @@ def main():
     ap.add_argument("--threads-per-rank", type=int, default=1)
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--refused")
+    ap.add_argument("--resume", action="store_true")
     a = ap.parse_args()
     sets = [x for kv in a.set for x in ("--set", kv)]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -158,19 +163,40 @@ def main():
         run([a.mpiexec, "-n", str(a.ranks), "--oversubscribe", a.impact, "run", a.scene,
              "--threads", str(a.threads_per_rank), "--quiet", "--out", str(ranked)] + sets, env)
         summary = json.loads((ranked / "summary.json").read_text())
+        runs = [(ranked, label)]
+        if a.resume:
+            import shutil
+            resumed = tmp / "resumed"
+            shutil.copytree(ranked, resumed)
+            checkpoints = sorted(p.name for p in resumed.glob("checkpoint_*.bin"))
+            if len(checkpoints) != a.ranks:
+                sys.exit(f"expected {a.ranks} checkpoints, found {checkpoints}")
+            other = subprocess.run([a.mpiexec, "-n", str(a.ranks + 1), "--oversubscribe",
+                                    a.impact, "run", a.scene, "--quiet", "--resume",
+                                    str(resumed)] + sets, capture_output=True, text=True,
+                                   env=env, timeout=300)
+            if other.returncode != 2 or "cannot resume" not in other.stderr:
+                sys.exit(f"a resume on {a.ranks + 1} ranks: exit {other.returncode}, "
+                         f"{other.stderr}")
+            run([a.mpiexec, "-n", str(a.ranks), "--oversubscribe", a.impact, "run", a.scene,
+                 "--threads", str(a.threads_per_rank), "--quiet", "--resume", str(resumed)]
+                + sets, env)
+            runs.append((resumed, label + ", resumed"))
         problems = []
         if summary.get("ranks") != a.ranks:
             problems.append(f"summary.json ranks is {summary.get('ranks')}, not {a.ranks}")
         frames = 0
         for ref_label, ref in outs.items():
-            p, frames = compare(ref, ranked, f"{label} against {ref_label}")
-            problems += p
+            for other, other_label in runs:
+                p, frames = compare(ref, other, f"{other_label} against {ref_label}")
+                problems += p
         rows = len((ranked / "history.csv").read_text().splitlines()) - 1
         if problems:
             print("\n".join(problems))
             sys.exit(1)
-        print(f"{a.scene}: {label}: history.csv ({rows} rows), {frames} merged frames and "
-              f"summary.json identical to --threads 1 and 2 ({summary['steps']} steps)")
+        print(f"{a.scene}: {label}{' (and resumed)' if a.resume else ''}: history.csv ({rows} "
+              f"rows), {frames} merged frames and summary.json identical to --threads 1 and 2 "
+              f"({summary['steps']} steps)")
 
 
 if __name__ == "__main__":

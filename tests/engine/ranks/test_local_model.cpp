@@ -98,8 +98,8 @@ TEST(LocalModel, Hex8FullOnThreeRanks) { check_ranks("hex8_full", 3); }
 TEST(LocalModel, RefusesWhatItCannotDivide) {
   Model m = test::distorted_box({4, 4, 4});
   EXPECT_EQ(ranks_unsupported(m), "");
-  m.def.output.checkpoint_interval = 1e-6;
-  EXPECT_NE(ranks_unsupported(m).find("checkpoints"), std::string::npos);
+  m.batches[0].alive.assign(static_cast<std::size_t>(m.batches[0].size()), 1);  // erodes
+  EXPECT_NE(ranks_unsupported(m).find("erosion"), std::string::npos);
   const Partition p = partition_model(m, 2);
   EXPECT_THROW(make_local_model(m, p, 0), std::invalid_argument);
 }
