@@ -19,7 +19,8 @@ void keep_items(std::vector<T>& v, const std::vector<int>& keep, std::size_t wid
   std::vector<T> out;
   out.reserve(keep.size() * width);
   for (int k : keep)
-    for (std::size_t j = 0; j < width; ++j) out.push_back(v[static_cast<std::size_t>(k) * width + j]);
+    for (std::size_t j = 0; j < width; ++j)
+      out.push_back(v[static_cast<std::size_t>(k) * width + j]);
   v = std::move(out);
 }
 

@@ -1,14 +1,14 @@
 // mpi_coupling.hpp: a rank's Simulation joined to the others over MPI.
 #include "ranks/mpi_coupling.hpp"
 
-#include "ranks/frame_pieces.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cstdlib>
 #include <limits>
 #include <tuple>
+
+#include "ranks/frame_pieces.hpp"
 
 namespace impact {
 namespace {
@@ -85,12 +85,9 @@ void MpiCoupling::reduce_check(ElementCheck& c) {
   auto global = [&](int batch, int element) {
     return batch >= 0 && element >= 0 ? lm_.global_element[batch][element] : element;
   };
-  const CheckRow mine{c.dt_min,
-                      c.inverted_volume,
-                      c.dt_batch,
-                      global(c.dt_batch, c.dt_element),
-                      c.inverted_batch,
-                      global(c.inverted_batch, c.inverted_element),
+  const CheckRow mine{c.dt_min,         c.inverted_volume,
+                      c.dt_batch,       global(c.dt_batch, c.dt_element),
+                      c.inverted_batch, global(c.inverted_batch, c.inverted_element),
                       c.eroded};
   std::vector<CheckRow> rows(static_cast<std::size_t>(lm_.ranks));
   {
@@ -107,8 +104,8 @@ void MpiCoupling::reduce_check(ElementCheck& c) {
     out.eroded += r.eroded;
     if (r.dt_batch >= 0 &&
         (r.dt_min < out.dt_min ||
-         (r.dt_min == out.dt_min && std::tie(r.dt_batch, r.dt_element) <
-                                        std::tie(out.dt_batch, out.dt_element)))) {
+         (r.dt_min == out.dt_min &&
+          std::tie(r.dt_batch, r.dt_element) < std::tie(out.dt_batch, out.dt_element)))) {
       out.dt_min = r.dt_min;
       out.dt_batch = r.dt_batch;
       out.dt_element = r.dt_element;
@@ -235,9 +232,9 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
     const Vec3 F = impulses[k] / dt_n;
     const double fn = F.dot(cp.normal);
     const Vec3 ft = F - fn * cp.normal;
-    send_.insert(send_.end(), {static_cast<double>(cp.pair),
-                               static_cast<double>(lm_.global_node[cp.node]), fn, ft.x(), ft.y(),
-                               ft.z()});
+    send_.insert(send_.end(),
+                 {static_cast<double>(cp.pair), static_cast<double>(lm_.global_node[cp.node]), fn,
+                  ft.x(), ft.y(), ft.z()});
   }
   int count = static_cast<int>(send_.size());
   std::vector<int> counts(lm_.rank == 0 ? lm_.ranks : 0), displs(counts.size());
@@ -248,8 +245,8 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
     total += counts[q];
   }
   std::vector<double> all(static_cast<std::size_t>(total));
-  MPI_Gatherv(send_.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, comm_);
+  MPI_Gatherv(send_.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, comm_);
   if (lm_.rank != 0) return;
   Model& w = *whole_;
   // What every rank holds alike: the free rigid bodies, the bodies'

@@ -23,8 +23,9 @@ std::unique_ptr<Simulation> rank_simulation(Model whole, RunOptions options,
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (const std::string why = ranks_unsupported(whole); !why.empty())
-    throw SceneError(whole.def.file + ": this scene has " + why + ", which impact does not yet divide between MPI " +
-                         "ranks: run it as one process (impact run SCENE --threads T)");
+    throw SceneError(whole.def.file + ": this scene has " + why +
+                     ", which impact does not yet divide between MPI " +
+                     "ranks: run it as one process (impact run SCENE --threads T)");
   Partition p;
   try {
     p = partition_model(whole, size);

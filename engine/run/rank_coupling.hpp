@@ -21,10 +21,10 @@ namespace impact {
 // What the ranks agree on once a step, with the energies (sum_energies):
 // in, this rank's; out, all ranks'.
 struct RankStepFlags {
-  int bad_node = INT_MAX;  // the first node (global id) with a non-finite x or v
+  int bad_node = INT_MAX;     // the first node (global id) with a non-finite x or v
   bool bad_position = false;  // its position is the non-finite one (else its velocity)
-  int signal = 0;          // a signal received (the largest number)
-  int sweeps = 0;          // the contact solve's most sweeps
+  int signal = 0;             // a signal received (the largest number)
+  int sweeps = 0;             // the contact solve's most sweeps
   bool unconverged = false;
   bool row_due = false, frame_due = false;  // rank 0's output schedule (OutputWriter::due)
   bool frames_left = false;                 // rank 0's: frames remain (an interrupted run's last)
