@@ -279,6 +279,21 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
       for (int g = leaf.first; g < leaf.first + leaf.count; ++g) ++lm.divided_of_rank[owner[g]];
     }
   }
+  // What the history rows read of the nodes (write_outputs.cpp): a body
+  // probe's body (its bbox, velocity, position, spin), a reaction probe's
+  // group; the energies and pair forces come otherwise.
+  std::vector<char> row(nn, 0);
+  for (const Probe& pr : whole.probes) {
+    if (pr.quantity == Probe::Quantity::reaction) {
+      for (int g : pr.nodes) row[g] = 1;
+    } else if (!pr.on_pair() && pr.quantity != Probe::Quantity::energy &&
+               pr.quantity != Probe::Quantity::eroded) {
+      const Body& body = whole.bodies[pr.body];
+      std::fill(row.begin() + body.first_node, row.begin() + body.first_node + body.node_count, 1);
+    }
+  }
+  for (int g : lm.global_node) lm.row_node.push_back(row[g]);
+  if (rank == 0) lm.row_node_global = row;
   lm.initial_energy = initial_kinetic_energy(whole);
   return lm;
 }

@@ -64,6 +64,9 @@ struct LocalModel {
   // Per rank (rank 0 only): how many pure leaves and divided-leaf nodes it sends.
   std::vector<int> leaves_of_rank, divided_of_rank;
   double initial_energy = 0;  // E_0 of the whole model, in the one-process order
+  // The nodes a history row reads (those of bodies with a body probe, of
+  // reaction probes): per local node, and on rank 0 per global node.
+  std::vector<char> row_node, row_node_global;
 };
 
 // Why `m` cannot run divided between ranks yet (what the first version of

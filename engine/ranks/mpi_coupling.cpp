@@ -217,7 +217,7 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
   // tangential force).
   send_.clear();
   for (int i = 0; i < static_cast<int>(lm_.global_node.size()); ++i) {
-    if (!lm_.owned[i]) continue;
+    if (!lm_.owned[i] || !lm_.row_node[i]) continue;
     for_each_output_field(m.state, [&](const std::vector<Vec3>& a) {
       send_.insert(send_.end(), a[i].data(), a[i].data() + 3);
     });
@@ -261,6 +261,7 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
   }
   std::vector<std::size_t> at(displs.begin(), displs.end());
   for (int g = 0; g < w.state.size(); ++g) {
+    if (!lm_.row_node_global[g]) continue;
     std::size_t& a = at[static_cast<std::size_t>(lm_.node_owner[g])];
     for_each_output_field(w.state, [&](std::vector<Vec3>& f) {
       f[g] = Vec3(all[a], all[a + 1], all[a + 2]);

@@ -8,7 +8,8 @@
 //   adds in the one-process order; one MPI_Bcast of the bodies' sums and
 //   the step's flags back.
 // - gather_outputs: when a history row is due, one MPI_Gatherv of the
-//   owned nodes' state into rank 0's whole model, and of the contacts'
+//   state of the owned nodes that the probes read (their bodies' nodes)
+//   into rank 0's whole model, and of the contacts'
 //   forces against surfaces, which rank 0 sums per pair in the
 //   one-process contact order.
 // - write_frame_pieces: no communication; each rank writes its pieces.
