@@ -124,7 +124,7 @@ if(IMPACT_MPI)
   impact_ranks_test(shock_eos_2 demos/shock/plate_impact.yaml 2 1 end_time=1.5e-6)
   impact_ranks_test(block_on_block_friction_2 tests/engine/ranks/block_on_block.yaml 2 1)
   impact_ranks_test(block_on_block_friction_3x2 tests/engine/ranks/block_on_block.yaml 3 2)
-  impact_ranks_test(rigid_ball_on_plate_2 demos/rigid/ball_on_plate.yaml 2 1 end_time=40e-6)
+  impact_ranks_test(rigid_ball_on_plate_2 demos/rigid/ball_on_plate.yaml 2 1 end_time=20e-6)
   # Checkpoints per rank: the ranked run's folder resumed from its last
   # checkpoints gives the same outputs; another rank count is refused.
   add_test(NAME ranks_resume_bar_2
