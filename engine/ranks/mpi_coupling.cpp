@@ -34,7 +34,7 @@ struct CheckRow {
   int dt_batch, dt_element, inverted_batch, inverted_element, eroded;
 };
 
-constexpr int kFlagDoubles = 7;  // RankStepFlags as doubles (pack_flags)
+constexpr int kFlagDoubles = 8;  // RankStepFlags as doubles (pack_flags)
 
 void pack_flags(const RankStepFlags& f, double* out) {
   out[0] = f.bad_node;  // an int: exact in a double
@@ -44,6 +44,7 @@ void pack_flags(const RankStepFlags& f, double* out) {
   out[4] = f.unconverged;
   out[5] = f.row_due;
   out[6] = f.frame_due;
+  out[7] = f.frames_left;
 }
 
 RankStepFlags unpack_flags(const double* in) {
@@ -55,6 +56,7 @@ RankStepFlags unpack_flags(const double* in) {
   f.unconverged = in[4] != 0;
   f.row_due = in[5] != 0;
   f.frame_due = in[6] != 0;
+  f.frames_left = in[7] != 0;
   return f;
 }
 
