@@ -159,7 +159,9 @@ void MpiCoupling::sum_energies(const Model& m, const StepTimes& st, std::vector<
   bytes_sent_ += 8.0 * static_cast<double>(send_.size());
   if (lm_.rank == 0) {
     // The leaves in the one-process order (energy_terms.hpp).
-    std::vector<int> leaf_at(lm_.ranks), node_at(lm_.ranks);
+    std::vector<int>&leaf_at = leaf_at_, &node_at = node_at_;
+    leaf_at.resize(lm_.ranks);
+    node_at.resize(lm_.ranks);
     for (int q = 0; q < lm_.ranks; ++q) {
       leaf_at[q] = displs_[q];
       node_at[q] = displs_[q] + E * lm_.leaves_of_rank[q];
@@ -169,7 +171,8 @@ void MpiCoupling::sum_energies(const Model& m, const StepTimes& st, std::vector<
       std::copy_n(recv_.begin() + at, E, t.begin());
       return t;
     };
-    std::vector<EnergySums> body(nb, EnergySums{});
+    std::vector<EnergySums>& body = body_sums_;
+    body.assign(nb, EnergySums{});
     for (const LocalModel::Leaf& leaf : lm_.leaves) {
       EnergySums s{};
       if (leaf.owner >= 0) {

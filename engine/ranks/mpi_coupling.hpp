@@ -57,8 +57,6 @@ class MpiCoupling final : public RankCoupling {
                      double& gather_seconds) override;
   [[noreturn]] void abort(int code) override;
 
-  const LocalModel& local() const { return lm_; }
-
  private:
   MPI_Comm comm_;
   LocalModel lm_;
@@ -66,6 +64,10 @@ class MpiCoupling final : public RankCoupling {
   HaloBuffers halo_;
   std::vector<double> send_, recv_, bcast_;
   std::vector<int> counts_, displs_;
+  // Rank 0's cursors into the gathered energies (per rank) and the bodies'
+  // sums, kept from step to step.
+  std::vector<int> leaf_at_, node_at_;
+  std::vector<EnergySums> body_sums_;
   double comm_seconds_ = 0, bytes_sent_ = 0;  // the step's collectives
   double gather_seconds_ = 0;                 // gathering the outputs to rank 0
   int frames_ = 0;                            // frames written
