@@ -3,7 +3,13 @@
 # then the same tests built with AddressSanitizer + UBSan (STYLE.md 11), at
 # -O1 and without -Wmaybe-uninitialized and -Wmismatched-new-delete, which
 # GCC 12 raises falsely there (through std::variant, and on a test's counting
-# operator new/delete); the release build keeps both, as errors.
+# operator new/delete); the release build keeps both, as errors. UBSan's
+# pointer checks (null, alignment, object-size, pointer-overflow, vptr) are
+# left out: they instrument every access, which more than doubled the
+# pass's compile time (impact_contact's unit: 72 s with them, 33 s without,
+# measured 2026-12-21), and ASan already stops a bad access; the checks of
+# arithmetic (signed overflow, shifts, division, float casts, bounds,
+# bool/enum values, a missing return) stay.
 # Then the threaded cases under ThreadSanitizer (the tsan preset; libtbb's
 # and VTK's uninstrumented synchronisation suppressed by tests/tsan.supp),
 # and the fuzz targets of our own parsers and the VTK readers, a fixed set
