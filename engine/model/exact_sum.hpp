@@ -89,6 +89,28 @@ class ExactSum {
     return *this;
   }
 
+  // The register as kWords integers, for a reduction elsewhere (MPI_SUM on
+  // int64 adds registers: the digits come normalised, below 2^32, so 2^30
+  // registers add without overflow; NaN and the infinities as counts).
+  static constexpr int kWords = 68 + 3;
+  void to_words(std::int64_t* out) const {
+    ExactSum s = *this;
+    s.normalise();
+    for (int k = 0; k < kDigits; ++k) out[k] = s.digit_[k];
+    out[kDigits] = nan_;
+    out[kDigits + 1] = pos_inf_;
+    out[kDigits + 2] = neg_inf_;
+  }
+  static ExactSum from_words(const std::int64_t* in) {
+    ExactSum s;
+    for (int k = 0; k < kDigits; ++k) s.digit_[k] = in[k];
+    s.nan_ = in[kDigits] != 0;
+    s.pos_inf_ = in[kDigits + 1] != 0;
+    s.neg_inf_ = in[kDigits + 2] != 0;
+    s.normalise();
+    return s;
+  }
+
   // The sum rounded to the nearest double (ties to even); +-inf beyond the
   // double range.
   double value() const {
@@ -134,6 +156,7 @@ class ExactSum {
 
  private:
   static constexpr int kDigits = 68;  // 32 x 68 - 1074 = 1102 > 1024 + 32
+  static_assert(kWords == kDigits + 3);
   static constexpr std::uint64_t kMask = 0xffffffffu;
   static constexpr int kCarryEvery = 1 << 30;
 

@@ -93,6 +93,9 @@ struct ContactStats {
 // (max_abs_error does at the last step, step/account_energy.cpp).
 inline constexpr long kEnergyGraceSteps = 20;
 
+// Per body, one exponent per term of the balance (step/energy_terms.hpp).
+using EnergyExponents = std::array<int, 7>;
+
 struct Energies {
   double kinetic = 0, internal = 0, hourglass = 0, contact_work = 0, friction = 0, external = 0;
   double external_nodal = 0;            // work of f_ext (gravity, reactions) on the nodes
@@ -104,6 +107,10 @@ struct Energies {
   // "Failure and erosion"), in all and per body; taken out of `internal`.
   double eroded = 0;
   std::vector<double> body_eroded;
+  // Per body and term of the balance, the exponent e of the bound 2^e its
+  // node sum is folded with (step/energy_terms.hpp): state, carried from
+  // step to step and in checkpoints, since the sums' low bits depend on it.
+  std::vector<EnergyExponents> fold_exponents;
 };
 
 // The velocity at t^n (Belytschko, Liu & Moran 2000, Box 6.1):

@@ -2,12 +2,14 @@
 #include "model/parallel_region.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tbb/blocked_range.h>
@@ -267,6 +269,87 @@ void OutputWriter::write_last(const StepView& sim) {
   wrote_row_ = wrote_frame_ = true;
 }
 
+void sum_probe_nodes(const StepView& v, const std::vector<char>* owned, const ProbeNodeSums* first,
+                     ProbeNodeSums& out) {
+  using Q = Probe::Quantity;
+  const Model& m = v.model();
+  const NodalState& st = m.state;
+  const std::size_t np = m.probes.size();
+  out.sums.resize(np);
+  out.box.resize(np);
+  auto mine = [&](int i) { return !owned || (*owned)[static_cast<std::size_t>(i)]; };
+  for (std::size_t pi = 0; pi < np; ++pi) {
+    const Probe& p = m.probes[pi];
+    auto& s = out.sums[pi];
+    s.fill(ExactSum{});
+    out.box[pi].fill(std::numeric_limits<double>::infinity());
+    if (p.on_pair() || p.quantity == Q::energy || p.quantity == Q::eroded) continue;
+    if (p.quantity == Q::reaction) {
+      if (first) continue;
+      // The force the boundary conditions apply: on a held component,
+      // f_ext less gravity (the reaction predict_velocities and the contact
+      // solve put there; account_energy has swapped this step's f_ext into
+      // f_ext_old); a rod node's moment likewise from m_ext. Free
+      // components carry none.
+      for (int i : p.nodes) {
+        if (!mine(i)) continue;
+        const auto& c = m.info.constraint[i];
+        for (int k = 0; k < 3; ++k)
+          if (c[k]) s[k].add(st.f_ext_old[i][k] - st.mass[i] * m.gravity[k]);
+      }
+      // Rods are not divided between MPI ranks (ranks_unsupported): one
+      // process only.
+      if (!owned)
+        for (int r : p.rod_nodes)
+          for (int k = 0; k < 3; ++k) s[3 + k].add(m.rod_nodes.m_ext_old[r][k]);
+      continue;
+    }
+    const Body& body = m.bodies[p.body];
+    const int i0 = body.first_node, i1 = body.first_node + body.node_count;
+    if (p.quantity == Q::bbox) {
+      if (first) continue;
+      auto& box = out.box[pi];
+      for (int i = i0; i < i1; ++i) {
+        if (!mine(i)) continue;
+        for (int k = 0; k < 3; ++k) {
+          box[k] = std::min(box[k], st.x[i][k]);
+          box[3 + k] = std::min(box[3 + k], -st.x[i][k]);
+        }
+      }
+      continue;
+    }
+    if (!first) {
+      for (int i = i0; i < i1; ++i) {
+        if (!mine(i)) continue;
+        const double mi = st.mass[i];
+        const Vec3 vn = v.velocity_at_n(i);
+        s[0].add(mi);
+        for (int k = 0; k < 3; ++k) {
+          s[1 + k].add(mi * st.x[i][k]);
+          s[4 + k].add(mi * vn[k]);
+        }
+      }
+      continue;
+    }
+    if (p.quantity != Q::angular_velocity || body.ball_radius > 0) continue;
+    // About the centre of mass: I = sum m (|r|^2 1 - r r^T), L = sum m r x
+    // (v^n - V), r = x - c.
+    const auto& f = first->sums[pi];
+    const double mt = f[0].value();
+    const Vec3 com = Vec3(f[1].value(), f[2].value(), f[3].value()) / mt;
+    const Vec3 vel = Vec3(f[4].value(), f[5].value(), f[6].value()) / mt;
+    for (int i = i0; i < i1; ++i) {
+      if (!mine(i)) continue;
+      const Vec3 r = st.x[i] - com;
+      const double mi = st.mass[i], r2 = r.squaredNorm();
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) s[3 * a + c].add(mi * ((a == c ? r2 : 0.0) - r[a] * r[c]));
+      const Vec3 L = mi * r.cross(v.velocity_at_n(i) - vel);
+      for (int k = 0; k < 3; ++k) s[9 + k].add(L[k]);
+    }
+  }
+}
+
 void OutputWriter::history_row(const StepView& sim) {
   const Model& m = sim.model();
   const StepTimes& st = sim.times();
@@ -289,41 +372,31 @@ void OutputWriter::history_row(const StepView& sim) {
                    e.external, e.error})
     put(v);
   using Q = Probe::Quantity;
-  for (const Probe& p : m.probes) {
+  const ProbeNodeSums *first = sim.probe_sums, *moments = sim.probe_moments;
+  if (!first) {
+    sum_probe_nodes(sim, nullptr, nullptr, probe_sums_);
+    sum_probe_nodes(sim, nullptr, &probe_sums_, probe_moments_);
+    first = &probe_sums_;
+    moments = &probe_moments_;
+  }
+  for (std::size_t pi = 0; pi < m.probes.size(); ++pi) {
+    const Probe& p = m.probes[pi];
+    const auto& s = first->sums[pi];
     if (p.on_pair()) {
       const ContactPair& c = m.contacts[p.pair];
       put(p.quantity == Q::normal_force ? c.normal_force : c.tangential_force.norm());
       continue;
     }
     if (p.quantity == Q::reaction) {
-      // The force the boundary conditions apply: on a held component,
-      // f_ext less gravity (the reaction predict_velocities and the contact
-      // solve put there; account_energy has swapped this step's f_ext into
-      // f_ext_old); a rod node's moment likewise from m_ext. Free
-      // components carry none.
-      Vec3 f = Vec3::Zero(), mom = Vec3::Zero();
-      for (int i : p.nodes) {
-        const auto& c = m.info.constraint[i];
-        for (int k = 0; k < 3; ++k)
-          if (c[k]) f[k] += m.state.f_ext_old[i][k] - m.state.mass[i] * m.gravity[k];
-      }
-      for (int r : p.rod_nodes) mom += m.rod_nodes.m_ext_old[r];
-      for (int k = 0; k < 3; ++k) put(f[k]);
-      for (int k = 0; k < 3; ++k) put(mom[k]);
+      for (int k = 0; k < 6; ++k) put(s[k].value());
       continue;
     }
     const int b = p.body;
     const Body& body = m.bodies[b];
-    const int i0 = body.first_node, i1 = body.first_node + body.node_count;
     if (p.quantity == Q::bbox) {
-      Vec3 lo = m.state.x[i0], hi = lo;
-      for (int i = i0; i < i1; ++i) {
-        lo = lo.cwiseMin(m.state.x[i]);
-        hi = hi.cwiseMax(m.state.x[i]);
-      }
-      lo.array() -= body.ball_radius;  // a rigid ball: its centre +- R
-      hi.array() += body.ball_radius;
-      for (int k = 0; k < 3; ++k) put(lo[k]), put(hi[k]);
+      const auto& box = first->box[pi];
+      // A rigid ball: its centre +- R.
+      for (int k = 0; k < 3; ++k) put(box[k] - body.ball_radius), put(-box[3 + k] + body.ball_radius);
     } else if (p.quantity == Q::energy) {
       put(e.body_kinetic[b]);
       put(e.body_internal[b]);
@@ -331,14 +404,9 @@ void OutputWriter::history_row(const StepView& sim) {
       put(static_cast<double>(body.eroded));
       put(e.body_eroded[b]);
     } else {
-      double mt = 0;
-      Vec3 mx = Vec3::Zero(), mv = Vec3::Zero();
-      for (int i = i0; i < i1; ++i) {
-        mt += m.state.mass[i];
-        mx += m.state.mass[i] * m.state.x[i];
-        mv += m.state.mass[i] * sim.velocity_at_n(i);
-      }
-      const Vec3 com = mx / mt, vel = mv / mt;
+      const double mt = s[0].value();
+      const Vec3 com = Vec3(s[1].value(), s[2].value(), s[3].value()) / mt;
+      const Vec3 vel = Vec3(s[4].value(), s[5].value(), s[6].value()) / mt;
       Vec3 out = p.quantity == Q::velocity ? vel : com;
       if (p.quantity == Q::angular_velocity && body.ball_radius > 0) {
         // A ball's node is its centre: its spin is its rigid body's, at t^n
@@ -349,14 +417,11 @@ void OutputWriter::history_row(const StepView& sim) {
           if (rb.body == b) out = rb.omega_old + w * (rb.omega - rb.omega_old);
       } else if (p.quantity == Q::angular_velocity) {
         // omega = I^{-1} L about the centre of mass (lumped point masses).
-        Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-        Vec3 L = Vec3::Zero();
-        for (int i = i0; i < i1; ++i) {
-          const Vec3 r = m.state.x[i] - com;
-          const double mi = m.state.mass[i];
-          I += mi * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-          L += mi * r.cross(sim.velocity_at_n(i) - vel);
-        }
+        const auto& t = moments->sums[pi];
+        Eigen::Matrix3d I;
+        for (int a = 0; a < 3; ++a)
+          for (int c = 0; c < 3; ++c) I(a, c) = t[3 * a + c].value();
+        const Vec3 L(t[9].value(), t[10].value(), t[11].value());
         out = I.completeOrthogonalDecomposition().solve(L);
       }
       for (int k = 0; k < 3; ++k) put(out[k]);

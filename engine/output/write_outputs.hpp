@@ -2,6 +2,7 @@
 // their .pvd per body, summary.json, and the progress line on stderr.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <fstream>
 #include <future>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "model/checkpoint_io.hpp"
+#include "model/exact_sum.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
 #include "output/frame_writer.hpp"
@@ -18,17 +20,42 @@
 
 namespace impact {
 
+// What a history row reads of the nodes for its probes, summed exactly
+// (model/exact_sum.hpp), so that any split of the nodes gives the same
+// bits: MPI ranks each sum the nodes they own, and one reduction adds the
+// registers (ranks/mpi_coupling.cpp). Per probe:
+// - first pass: a reaction probe's force (0-2) and moment (3-5); a
+//   velocity, position or angular_velocity probe's mass (0) and its first
+//   moments, of position (1-3) and of v^n (4-6); a bbox probe's box;
+// - second pass, angular_velocity probes: the inertia about the centre of
+//   mass (0-8, row by row) and the angular momentum about it (9-11).
+struct ProbeNodeSums {
+  static constexpr int kSlots = 12;
+  std::vector<std::array<ExactSum, kSlots>> sums;
+  std::vector<std::array<double, 6>> box;  // the least x, y, z and the least -x, -y, -z
+};
+
 // What the writer reads of a run at t^n (the run owns it; output/ sits
 // below run/, so it takes the state, not the Simulation).
 struct StepView {
   const Model& model_ref;
   const StepTimes& times_ref;
   const Energies& energies_ref;
+  // The probes' node sums, both passes, where the nodes are not all in
+  // model_ref (MPI rank 0: ranks/); null: summed from model_ref.
+  const ProbeNodeSums* probe_sums = nullptr;
+  const ProbeNodeSums* probe_moments = nullptr;
   const Model& model() const { return model_ref; }
   const StepTimes& times() const { return times_ref; }
   const Energies& energies() const { return energies_ref; }
   Vec3 velocity_at_n(int i) const { return impact::velocity_at_n(model_ref.state, times_ref, i); }
 };
+
+// One pass of ProbeNodeSums over the nodes `owned` marks (all if null):
+// the first (`first` null), or the second about the centres of mass of
+// `first`, the first pass's totals. `out` keeps its capacity.
+void sum_probe_nodes(const StepView& v, const std::vector<char>* owned, const ProbeNodeSums* first,
+                     ProbeNodeSums& out);
 
 class OutputWriter {
  public:
@@ -119,7 +146,8 @@ class OutputWriter {
   unsigned fields_ = 0;
   int pieces_ = 0;                       // write_pieces: the ranks (0: one process)
   std::vector<FrameData> piece_layout_;  // write_pieces: per body
-  std::string row_;  // the history row being written (keeps its capacity)  // output.fields, one
+  std::string row_;  // the history row being written (keeps its capacity)
+  ProbeNodeSums probe_sums_, probe_moments_;  // one process: its rows' probe sums  // output.fields, one
                      // bit each (write_outputs.cpp)
   std::chrono::steady_clock::time_point start_, last_progress_;
   bool progress_shown_ = false;

@@ -7,7 +7,6 @@
 
 #include "model/boundary.hpp"
 #include "model/model_arrays.hpp"
-#include "step/energy_terms.hpp"
 
 namespace impact {
 namespace {
@@ -233,8 +232,7 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   // Contacts: against a surface, the held candidates; against a ball, the
   // body's boundary nodes (every node of it in one process, of which only
   // the boundary can reach the ball); between bodies, as they are
-  // (body-local ids). Motions: their local nodes. The probes are rank 0's
-  // (outputs).
+  // (body-local ids). Motions: their local nodes.
   m.contacts = whole.contacts;
   std::vector<int> held_of(nn, -1);
   for (int i = 0; i < nl; ++i)
@@ -247,53 +245,14 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   m.motions = whole.motions;
   for (PrescribedMotion& pm : m.motions) pm.nodes = to_local(pm.nodes, local_of);
 
-  // The energy leaves of every body (energy_terms.hpp).
-  for (int b = 0; b < static_cast<int>(whole.bodies.size()); ++b) {
-    const Body& body = whole.bodies[b];
-    if (body.type == BodyType::surface) continue;
-    for (int f = body.first_node; f < body.first_node + body.node_count; f += kEnergyLeaf) {
-      LocalModel::Leaf leaf;
-      leaf.body = b;
-      leaf.first = f;
-      leaf.count = std::min(kEnergyLeaf, body.first_node + body.node_count - f);
-      leaf.owner = owner[f];
-      for (int g = f; g < f + leaf.count; ++g)
-        if (owner[g] != leaf.owner) leaf.owner = -1;
-      if (leaf.owner == rank) lm.my_leaves.push_back({local_of[f], local_of[f] + leaf.count});
-      if (leaf.owner < 0)
-        for (int g = f; g < f + leaf.count; ++g)
-          if (owner[g] == rank) lm.my_divided_nodes.push_back(local_of[g]);
-      lm.leaves.push_back(leaf);
-    }
-  }
   if (rank == 0) {
     lm.node_owner = owner;
     lm.element_rank = p.element_rank;
-    lm.leaves_of_rank.assign(p.ranks, 0);
-    lm.divided_of_rank.assign(p.ranks, 0);
-    for (const LocalModel::Leaf& leaf : lm.leaves) {
-      if (leaf.owner >= 0) {
-        ++lm.leaves_of_rank[leaf.owner];
-        continue;
-      }
-      for (int g = leaf.first; g < leaf.first + leaf.count; ++g) ++lm.divided_of_rank[owner[g]];
-    }
   }
-  // What the history rows read of the nodes (write_outputs.cpp): a body
-  // probe's body (its bbox, velocity, position, spin), a reaction probe's
-  // group; the energies and pair forces come otherwise.
-  std::vector<char> row(nn, 0);
-  for (const Probe& pr : whole.probes) {
-    if (pr.quantity == Probe::Quantity::reaction) {
-      for (int g : pr.nodes) row[g] = 1;
-    } else if (!pr.on_pair() && pr.quantity != Probe::Quantity::energy &&
-               pr.quantity != Probe::Quantity::eroded) {
-      const Body& body = whole.bodies[pr.body];
-      std::fill(row.begin() + body.first_node, row.begin() + body.first_node + body.node_count, 1);
-    }
-  }
-  for (int g : lm.global_node) lm.row_node.push_back(row[g]);
-  if (rank == 0) lm.row_node_global = row;
+  // The probes (write_outputs.cpp sum_probe_nodes): a reaction probe's
+  // group in local ids (the rank sums those it owns).
+  m.probes = whole.probes;
+  for (Probe& pr : m.probes) pr.nodes = to_local(pr.nodes, local_of);
   lm.initial_energy = initial_kinetic_energy(whole);
   return lm;
 }

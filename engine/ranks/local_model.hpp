@@ -1,7 +1,7 @@
 // One MPI rank's share of a model (issue 17): its elements and the nodes
 // they touch, numbered locally in the whole model's order, with what it
-// exchanges with the other ranks each step and how its energy terms join
-// theirs. Built on every rank from the whole model and its partition (so
+// exchanges with the other ranks each step and the nodes whose energy
+// terms it adds (owned). Built on every rank from the whole model and its partition (so
 // the whole model is built once on every rank at the start; rank 0 keeps
 // it to write the outputs from).
 //
@@ -45,28 +45,9 @@ struct LocalModel {
   // The corner slots exchanged each step with each neighbour rank (local
   // ids): its own elements' sent, the appended ones received into.
   std::vector<SlotLink> neighbours;
-  // The energy sums (step/energy_terms.hpp): the leaves of every body of
-  // the whole model, in order; each leaf whole on one rank (its owner
-  // sums it, `pure`) or divided (every owner of its nodes sends their
-  // terms, rank 0 adds them in node order).
-  struct Leaf {
-    int body = 0;
-    int first = 0, count = 0;  // global node ids [first, first + count)
-    int owner = -1;            // the rank that owns every node, or -1: divided
-  };
-  std::vector<Leaf> leaves;
   std::vector<int> node_owner;    // rank 0 only: per global node, its owner
   std::vector<int> element_rank;  // rank 0 only: the partition's (ranks/partition.hpp)
-  // This rank's part: the pure leaves it sums (local node ranges, in leaf
-  // order) and its owned nodes in divided leaves (local ids, in order).
-  std::vector<std::array<int, 2>> my_leaves;
-  std::vector<int> my_divided_nodes;
-  // Per rank (rank 0 only): how many pure leaves and divided-leaf nodes it sends.
-  std::vector<int> leaves_of_rank, divided_of_rank;
   double initial_energy = 0;  // E_0 of the whole model, in the one-process order
-  // The nodes a history row reads (those of bodies with a body probe, of
-  // reaction probes): per local node, and on rank 0 per global node.
-  std::vector<char> row_node, row_node_global;
 };
 
 // Why `m` cannot run divided between ranks yet (what the first version of

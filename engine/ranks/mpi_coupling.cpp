@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "ranks/frame_pieces.hpp"
+#include "step/stages.hpp"
 
 namespace impact {
 namespace {
@@ -34,48 +35,65 @@ struct CheckRow {
   int dt_batch, dt_element, inverted_batch, inverted_element, eroded;
 };
 
-constexpr int kFlagDoubles = 8;  // RankStepFlags as doubles (pack_flags)
+// RankStepFlags as doubles that every rank's maximum combines: the first
+// bad node as -(2 node + 1 if its velocity is the non-finite one), the
+// largest signal and sweeps, any rank unconverged, rank 0's output
+// schedule (the others send 0).
+constexpr int kFlagDoubles = 7;
 
 void pack_flags(const RankStepFlags& f, double* out) {
-  out[0] = f.bad_node;  // an int: exact in a double
-  out[1] = f.bad_position;
-  out[2] = f.signal;
-  out[3] = f.sweeps;
-  out[4] = f.unconverged;
-  out[5] = f.row_due;
-  out[6] = f.frame_due;
-  out[7] = f.frames_left;
+  out[0] = -(2.0 * f.bad_node + (f.bad_position ? 0 : 1));  // exact: below 2^53
+  out[1] = f.signal;
+  out[2] = f.sweeps;
+  out[3] = f.unconverged;
+  out[4] = f.row_due;
+  out[5] = f.frame_due;
+  out[6] = f.frames_left;
 }
 
 RankStepFlags unpack_flags(const double* in) {
   RankStepFlags f;
-  f.bad_node = static_cast<int>(in[0]);
-  f.bad_position = in[1] != 0;
-  f.signal = static_cast<int>(in[2]);
-  f.sweeps = static_cast<int>(in[3]);
-  f.unconverged = in[4] != 0;
-  f.row_due = in[5] != 0;
-  f.frame_due = in[6] != 0;
-  f.frames_left = in[7] != 0;
+  const auto code = static_cast<long long>(-in[0]);
+  f.bad_node = static_cast<int>(code / 2);
+  f.bad_position = code % 2 == 0;
+  f.signal = static_cast<int>(in[1]);
+  f.sweeps = static_cast<int>(in[2]);
+  f.unconverged = in[3] != 0;
+  f.row_due = in[4] != 0;
+  f.frame_due = in[5] != 0;
+  f.frames_left = in[6] != 0;
   return f;
 }
 
-// The node fields the outputs read at t^n (write_outputs.cpp: positions,
-// v^n from the half steps, contact forces, reactions from f_ext_old).
-template <class State, class F>
-void for_each_output_field(State& s, F&& f) {
-  f(s.x);
-  f(s.v);
-  f(s.v_old);
-  f(s.v_star);
-  f(s.f_contact);
-  f(s.f_ext_old);
+// The reduction of sum_energies' buffer, one element of Q folds (two
+// doubles each, which add: exactly, model/folded_sum.hpp), Q largest terms
+// and the flags (a maximum; NaN wins). The element is one MPI datatype, so
+// MPI never splits it: its size gives Q.
+void fold_reduce(void* in, void* inout, int* len, MPI_Datatype* type) {
+  int bytes = 0;
+  MPI_Type_size(*type, &bytes);
+  const std::size_t n = static_cast<std::size_t>(bytes) / sizeof(double);
+  const std::size_t q = (n - kFlagDoubles) / 3;
+  for (int e = 0; e < *len; ++e) {
+    const double* a = static_cast<const double*>(in) + static_cast<std::size_t>(e) * n;
+    double* b = static_cast<double*>(inout) + static_cast<std::size_t>(e) * n;
+    for (std::size_t i = 0; i < 2 * q; ++i) b[i] += a[i];
+    for (std::size_t i = 2 * q; i < n; ++i) b[i] = a[i] > b[i] || a[i] != a[i] ? a[i] : b[i];
+  }
 }
 
 }  // namespace
 
 MpiCoupling::MpiCoupling(MPI_Comm comm, LocalModel lm, std::unique_ptr<Model> whole)
     : comm_(comm), lm_(std::move(lm)), whole_(std::move(whole)) {}
+
+MpiCoupling::~MpiCoupling() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (finalized) return;
+  if (fold_type_ != MPI_DATATYPE_NULL) MPI_Type_free(&fold_type_);
+  if (fold_op_ != MPI_OP_NULL) MPI_Op_free(&fold_op_);
+}
 
 void MpiCoupling::exchange_corners(Model& m) {
   const CommTimer timed(comm_seconds_);
@@ -125,108 +143,83 @@ void MpiCoupling::reduce_check(ElementCheck& c) {
   c = out;
 }
 
-void MpiCoupling::sum_energies(const Model& m, const StepTimes& st, std::vector<EnergySums>& sums,
-                               RankStepFlags& flags) {
-  constexpr int E = static_cast<int>(std::tuple_size_v<EnergySums>);
-  // This rank's part: its pure leaves' sums, its divided nodes' terms, its flags.
-  send_.clear();
-  for (const auto& [first, last] : lm_.my_leaves) {
-    const EnergySums s = leaf_energy_sum(m.state, st, first, last);
-    send_.insert(send_.end(), s.begin(), s.end());
-  }
-  for (int i : lm_.my_divided_nodes) {
-    const EnergySums t = node_energy_terms(m.state, st, i);
-    send_.insert(send_.end(), t.begin(), t.end());
-  }
-  send_.resize(send_.size() + kFlagDoubles);
-  pack_flags(flags, send_.data() + send_.size() - kFlagDoubles);
-  const std::size_t nb = lm_.body_first.size();
-  bcast_.assign(nb * E + kFlagDoubles, 0.0);
-  const CommTimer timed(comm_seconds_);
-  if (lm_.rank == 0 && counts_.empty()) {
-    counts_.resize(lm_.ranks);
-    displs_.resize(lm_.ranks);
-    int at = 0;
-    for (int q = 0; q < lm_.ranks; ++q) {
-      counts_[q] = E * (lm_.leaves_of_rank[q] + lm_.divided_of_rank[q]) + kFlagDoubles;
-      displs_[q] = at;
-      at += counts_[q];
-    }
-    recv_.resize(static_cast<std::size_t>(at));
-  }
-  MPI_Gatherv(send_.data(), static_cast<int>(send_.size()), MPI_DOUBLE, recv_.data(),
-              counts_.data(), displs_.data(), MPI_DOUBLE, 0, comm_);
-  bytes_sent_ += 8.0 * static_cast<double>(send_.size());
-  if (lm_.rank == 0) {
-    // The leaves in the one-process order (energy_terms.hpp).
-    std::vector<int>&leaf_at = leaf_at_, &node_at = node_at_;
-    leaf_at.resize(lm_.ranks);
-    node_at.resize(lm_.ranks);
-    for (int q = 0; q < lm_.ranks; ++q) {
-      leaf_at[q] = displs_[q];
-      node_at[q] = displs_[q] + E * lm_.leaves_of_rank[q];
-    }
-    auto terms = [&](int at) {
-      EnergySums t;
-      std::copy_n(recv_.begin() + at, E, t.begin());
-      return t;
-    };
-    std::vector<EnergySums>& body = body_sums_;
-    body.assign(nb, EnergySums{});
-    for (const LocalModel::Leaf& leaf : lm_.leaves) {
-      EnergySums s{};
-      if (leaf.owner >= 0) {
-        s = terms(leaf_at[leaf.owner]);
-        leaf_at[leaf.owner] += E;
-      } else {
-        for (int g = leaf.first; g < leaf.first + leaf.count; ++g) {
-          const int q = lm_.node_owner[g];
-          add_energy_terms(s, terms(node_at[q]));
-          node_at[q] += E;
-        }
+void MpiCoupling::sum_energies(const Model& m, const StepTimes& st,
+                               std::vector<EnergyExponents>& exponents,
+                               std::vector<EnergySums>& sums, RankStepFlags& flags) {
+  constexpr std::size_t E = std::tuple_size_v<EnergySums>;
+  EnergyParts parts;
+  parts.owned = &lm_.owned;
+  parts.body_nodes = &lm_.body_count;
+  // Every rank's folds of its owned nodes added, with the flags: one
+  // MPI_Allreduce (twice on a step whose terms outgrew their bounds).
+  parts.reduce = [&](std::vector<EnergyFolds>& folds) {
+    const std::size_t q = folds.size() * E;
+    fold_buffer_.resize(3 * q + kFlagDoubles);
+    double* buf = fold_buffer_.data();
+    for (std::size_t b = 0; b < folds.size(); ++b)
+      for (std::size_t k = 0; k < E; ++k) {
+        const FoldedSum& f = folds[b].f[k];
+        buf[2 * (b * E + k)] = f.fold1();
+        buf[2 * (b * E + k) + 1] = f.fold2();
+        buf[2 * q + b * E + k] = f.max_abs();
       }
-      add_energy_terms(body[leaf.body], s);
+    pack_flags(flags, buf + 3 * q);
+    if (fold_type_ == MPI_DATATYPE_NULL) {
+      MPI_Type_contiguous(static_cast<int>(fold_buffer_.size()), MPI_DOUBLE, &fold_type_);
+      MPI_Type_commit(&fold_type_);
+      MPI_Op_create(&fold_reduce, 1, &fold_op_);
     }
-    for (std::size_t b = 0; b < nb; ++b) std::copy(body[b].begin(), body[b].end(), &bcast_[b * E]);
-    // The flags: the first bad node, the largest signal and sweeps; rank
-    // 0's output schedule.
-    RankStepFlags all = flags;
-    for (int q = 0; q < lm_.ranks; ++q) {
-      const RankStepFlags f = unpack_flags(&recv_[displs_[q] + counts_[q] - kFlagDoubles]);
-      if (f.bad_node < all.bad_node) {
-        all.bad_node = f.bad_node;
-        all.bad_position = f.bad_position;
-      }
-      all.signal = std::max(all.signal, f.signal);
-      all.sweeps = std::max(all.sweeps, f.sweeps);
-      all.unconverged = all.unconverged || f.unconverged;
+    {
+      const CommTimer timed(comm_seconds_);
+      MPI_Allreduce(MPI_IN_PLACE, buf, 1, fold_type_, fold_op_, comm_);
     }
-    pack_flags(all, &bcast_[nb * E]);
-  }
-  MPI_Bcast(bcast_.data(), static_cast<int>(bcast_.size()), MPI_DOUBLE, 0, comm_);
-  if (lm_.rank == 0) bytes_sent_ += 8.0 * static_cast<double>(bcast_.size());
-  sums.resize(nb);
-  for (std::size_t b = 0; b < nb; ++b) std::copy_n(&bcast_[b * E], E, sums[b].begin());
-  flags = unpack_flags(&bcast_[nb * E]);
+    bytes_sent_ += 8.0 * static_cast<double>(fold_buffer_.size());
+    for (std::size_t b = 0; b < folds.size(); ++b)
+      for (std::size_t k = 0; k < E; ++k)
+        folds[b].f[k] = FoldedSum::from_parts(buf[2 * (b * E + k)], buf[2 * (b * E + k) + 1],
+                                              buf[2 * q + b * E + k]);
+    flags = unpack_flags(buf + 3 * q);
+  };
+  sum_node_energies(m, st, parts, exponents, sums);
 }
 
 void MpiCoupling::write_frame_pieces(const StepView& local, const std::string& dir) {
   impact::write_frame_pieces(lm_, local, dir, frames_++);
 }
 
-void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
+void MpiCoupling::reduce_probe_sums(ProbeNodeSums& p, bool boxes) {
+  const std::size_t np = p.sums.size();
+  if (np == 0) return;
+  constexpr int W = ExactSum::kWords, S = ProbeNodeSums::kSlots;
+  std::vector<std::int64_t> words(np * S * W);
+  for (std::size_t q = 0; q < np; ++q)
+    for (int k = 0; k < S; ++k) p.sums[q][k].to_words(&words[(q * S + k) * W]);
+  MPI_Allreduce(MPI_IN_PLACE, words.data(), static_cast<int>(words.size()), MPI_INT64_T, MPI_SUM,
+                comm_);
+  for (std::size_t q = 0; q < np; ++q)
+    for (int k = 0; k < S; ++k) p.sums[q][k] = ExactSum::from_words(&words[(q * S + k) * W]);
+  if (boxes)
+    MPI_Allreduce(MPI_IN_PLACE, p.box.data(), static_cast<int>(6 * np), MPI_DOUBLE, MPI_MIN, comm_);
+}
+
+void MpiCoupling::gather_outputs(const StepView& local, const std::vector<ContactPoint>& contacts,
                                  const std::vector<Vec3>& impulses, double dt_n) {
   const CommTimer timed(gather_seconds_);
-  // Nodes: the owned ones in increasing global order, then its owned
-  // nodes' contacts against surfaces (pair, global node, normal force,
-  // tangential force).
-  send_.clear();
-  for (int i = 0; i < static_cast<int>(lm_.global_node.size()); ++i) {
-    if (!lm_.owned[i] || !lm_.row_node[i]) continue;
-    for_each_output_field(m.state, [&](const std::vector<Vec3>& a) {
-      send_.insert(send_.end(), a[i].data(), a[i].data() + 3);
-    });
+  const Model& m = local.model();
+  // The probes' node sums (write_outputs.hpp): each rank's owned nodes,
+  // the registers added on every rank (the second pass needs the first's
+  // centres of mass).
+  sum_probe_nodes(local, &lm_.owned, nullptr, probe_sums_);
+  reduce_probe_sums(probe_sums_, true);
+  bool spin = false;
+  for (const Probe& p : m.probes) spin = spin || p.quantity == Probe::Quantity::angular_velocity;
+  if (spin) {
+    sum_probe_nodes(local, &lm_.owned, &probe_sums_, probe_moments_);
+    reduce_probe_sums(probe_moments_, false);
   }
+  // Its owned nodes' contacts against surfaces (pair, global node, normal
+  // force, tangential force), to rank 0.
+  send_.clear();
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const ContactPoint& cp = contacts[k];
     // A pair against a surface has its contacts divided between the ranks;
@@ -265,14 +258,6 @@ void MpiCoupling::gather_outputs(const Model& m, const std::vector<ContactPoint>
     w.bodies[b].node_count = count;
   }
   std::vector<std::size_t> at(displs.begin(), displs.end());
-  for (int g = 0; g < w.state.size(); ++g) {
-    if (!lm_.row_node_global[g]) continue;
-    std::size_t& a = at[static_cast<std::size_t>(lm_.node_owner[g])];
-    for_each_output_field(w.state, [&](std::vector<Vec3>& f) {
-      f[g] = Vec3(all[a], all[a + 1], all[a + 2]);
-      a += 3;
-    });
-  }
   // The contacts against surfaces, sorted by pair then slave node as one
   // process has them (solve_contacts.cpp; one a node and pair), summed per
   // pair in that order; the other pairs' sums are rank 0's own.

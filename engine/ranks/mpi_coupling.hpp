@@ -3,15 +3,15 @@
 // - exchange_corners: the corner slots, point to point (halo_exchange.hpp).
 // - reduce_check: one MPI_Allgather of each rank's smallest step and first
 //   inverted element, reduced in rank order to the one-process choice.
-// - sum_energies: one MPI_Gatherv to rank 0 of each rank's pure leaf sums
-//   and its terms in divided leaves (ranks/local_model.hpp), which rank 0
-//   adds in the one-process order; one MPI_Bcast of the bodies' sums and
-//   the step's flags back.
-// - gather_outputs: when a history row is due, one MPI_Gatherv of the
-//   state of the owned nodes that the probes read (their bodies' nodes)
-//   into rank 0's whole model, and of the contacts'
-//   forces against surfaces, which rank 0 sums per pair in the
-//   one-process contact order.
+// - sum_energies: each rank folds its owned nodes' energy terms
+//   (step/energy_terms.hpp); one MPI_Allreduce adds the folds, exactly, and
+//   combines the step's flags (a second one on a step whose terms outgrew
+//   the folds' bounds).
+// - gather_outputs: when a history row is due, the probes' exact node
+//   sums over each rank's owned nodes (write_outputs.hpp ProbeNodeSums),
+//   added by MPI_Allreduce (twice with an angular_velocity probe), and one
+//   MPI_Gatherv of the contacts' forces against surfaces, which rank 0
+//   sums per pair in the one-process contact order.
 // - write_frame_pieces: no communication; each rank writes its pieces.
 #pragma once
 
@@ -32,18 +32,23 @@ class MpiCoupling final : public RankCoupling {
   // Simulation); whole: rank 0's whole model, which it writes the outputs
   // from (null on the other ranks).
   MpiCoupling(MPI_Comm comm, LocalModel lm, std::unique_ptr<Model> whole);
+  ~MpiCoupling() override;
+  MpiCoupling(const MpiCoupling&) = delete;
+  MpiCoupling& operator=(const MpiCoupling&) = delete;
 
   int rank() const override { return lm_.rank; }
   int ranks() const override { return lm_.ranks; }
   void exchange_corners(Model& m) override;
   void reduce_check(ElementCheck& c) override;
-  void sum_energies(const Model& m, const StepTimes& st, std::vector<EnergySums>& sums,
-                    RankStepFlags& flags) override;
+  void sum_energies(const Model& m, const StepTimes& st, std::vector<EnergyExponents>& exponents,
+                    std::vector<EnergySums>& sums, RankStepFlags& flags) override;
   const Model* output_model() const override { return whole_.get(); }
   // Rank 0: the whole model the outputs are written from.
   void keep_output_model(std::unique_ptr<Model> whole) { whole_ = std::move(whole); }
-  void gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
+  void gather_outputs(const StepView& local, const std::vector<ContactPoint>& contacts,
                       const std::vector<Vec3>& impulses, double dt_n) override;
+  const ProbeNodeSums* probe_sums() const override { return &probe_sums_; }
+  const ProbeNodeSums* probe_moments() const override { return &probe_moments_; }
   void write_frame_pieces(const StepView& local, const std::string& dir) override;
   int global_node_id(int local) const override { return lm_.global_node[local]; }
   std::pair<int, int> body_node(int global) const override;
@@ -62,12 +67,16 @@ class MpiCoupling final : public RankCoupling {
   LocalModel lm_;
   std::unique_ptr<Model> whole_;
   HaloBuffers halo_;
-  std::vector<double> send_, recv_, bcast_;
-  std::vector<int> counts_, displs_;
-  // Rank 0's cursors into the gathered energies (per rank) and the bodies'
-  // sums, kept from step to step.
-  std::vector<int> leaf_at_, node_at_;
-  std::vector<EnergySums> body_sums_;
+  // Adds every rank's `p` (its boxes too where `boxes`), on every rank.
+  void reduce_probe_sums(ProbeNodeSums& p, bool boxes);
+
+  std::vector<double> send_;
+  ProbeNodeSums probe_sums_, probe_moments_;  // the last row's, all ranks'
+  // sum_energies' reduction: its buffer, kept from step to step, and the
+  // MPI type and operation that reduce it (made at the first step).
+  std::vector<double> fold_buffer_;
+  MPI_Datatype fold_type_ = MPI_DATATYPE_NULL;
+  MPI_Op fold_op_ = MPI_OP_NULL;
   double comm_seconds_ = 0, bytes_sent_ = 0;  // the step's collectives
   double gather_seconds_ = 0;                 // gathering the outputs to rank 0
   int frames_ = 0;                            // frames written

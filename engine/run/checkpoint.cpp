@@ -30,8 +30,8 @@ constexpr char kMagic[9] = "IMPACTCK";
 // Raised when the layout of a checkpoint changes (the build id changes with
 // every commit anyway; this guards uncommitted builds).
 // 2: erosion (live elements, damage, the eroded sink); 3: rod nodes' rotations.
-// 5: the ranks (issue 17).
-constexpr std::uint32_t kFormat = 5;
+// 5: the ranks (issue 17); 6: the energy sums' bounds.
+constexpr std::uint32_t kFormat = 6;
 
 // The run's scalars that carry from one step to the next.
 struct RunState {
@@ -139,6 +139,7 @@ void Simulation::write_checkpoint(ByteSink& out, const OutputWriter::Counters& c
   out.put_vector(e.body_kinetic);
   out.put_vector(e.body_internal);
   out.put_vector(e.body_eroded);
+  out.put_vector(e.fold_exponents);
   save_model_state(model_, out);
   body_search_.save(out);
   counters.save(out);
@@ -180,6 +181,7 @@ void Simulation::resume(const std::string& dir) {
   in.get_vector(e.body_kinetic, model_.bodies.size(), "body energies");
   in.get_vector(e.body_internal, model_.bodies.size(), "body energies");
   in.get_vector(e.body_eroded, model_.bodies.size(), "body energies");
+  in.get_vector(e.fold_exponents, model_.bodies.size(), "energy sums' bounds");
   load_model_state(model_, in);
   // The eroded elements' counts and the bodies' surfaces as they were
   // (before the mortar integrals, which name the facets of those surfaces).

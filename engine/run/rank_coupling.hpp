@@ -42,18 +42,23 @@ class RankCoupling {
   // first inverted element, in the one-process order of batches and
   // elements (the element ids then are the batch's, not the rank's).
   virtual void reduce_check(ElementCheck& c) = 0;
-  // Per body, the sum of node_energy_terms over its nodes in the
-  // one-process order (energy_terms.hpp), and the flags.
-  virtual void sum_energies(const Model& m, const StepTimes& st, std::vector<EnergySums>& sums,
-                            RankStepFlags& flags) = 0;
+  // Per body, the sum of node_energy_terms over its nodes as one process
+  // sums them (step/stages.hpp sum_node_energies, with the bounds'
+  // exponents), and the flags.
+  virtual void sum_energies(const Model& m, const StepTimes& st,
+                            std::vector<EnergyExponents>& exponents,
+                            std::vector<EnergySums>& sums, RankStepFlags& flags) = 0;
   // Rank 0: the whole model, which the outputs are written from (history
   // rows, frames, the summary); null on the other ranks.
   virtual const Model* output_model() const = 0;
-  // Collective, when a history row is due: rank 0's output model gets the
-  // state at t^n of every node and the pairs' force sums from the
-  // contacts' impulses over dt_n.
-  virtual void gather_outputs(const Model& m, const std::vector<ContactPoint>& contacts,
+  // Collective, when a history row is due: the probes' node sums of all
+  // ranks (probe_sums, probe_moments; write_outputs.hpp) from each rank's
+  // model at t^n, and on rank 0's output model the pairs' force sums from
+  // the contacts' impulses over dt_n.
+  virtual void gather_outputs(const StepView& local, const std::vector<ContactPoint>& contacts,
                               const std::vector<Vec3>& impulses, double dt_n) = 0;
+  virtual const ProbeNodeSums* probe_sums() const = 0;
+  virtual const ProbeNodeSums* probe_moments() const = 0;
   // When a frame is due, on every rank: its pieces of the frame from its
   // model (ranks/frame_pieces.hpp) into DIR/frames. Throws OutputError.
   virtual void write_frame_pieces(const StepView& local, const std::string& dir) = 0;

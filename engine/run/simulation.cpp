@@ -394,7 +394,7 @@ bool Simulation::step() {
       flags_.frame_due = frame;
       flags_.frames_left = writer_->frames_left();
     }
-    rc->sum_energies(model_, st, energy_sums_, flags_);
+    rc->sum_energies(model_, st, energies_.fold_exponents, energy_sums_, flags_);
     signal = flags_.signal;
     contact_stats_.sweeps = flags_.sweeps;
     contact_stats_.converged = !flags_.unconverged;
@@ -420,13 +420,12 @@ bool Simulation::step() {
   // output of a step is at the one time level t^n (positions, v^n, energies).
   // Interrupted: the outputs due now, then the row and frame of t^n if they
   // were not due (the checkpoint keeps the counters without those).
-  // One rank's share: rank 0 writes the history from the whole model, into
-  // which every rank's nodes are gathered when a row is due; each rank
-  // writes its pieces of a frame (an interrupted run writes a row and a
-  // frame).
+  // One rank's share: rank 0 writes the history, its probes from the node
+  // sums all ranks add when a row is due; each rank writes its pieces of a
+  // frame (an interrupted run writes a row and a frame).
   if (RankCoupling* rc = options_.ranks) {
     if (flags_.row_due || signal != 0)
-      rc->gather_outputs(model_, contacts_, contact_workspace_.impulses,
+      rc->gather_outputs(StepView{model_, times_, energies_}, contacts_, contact_workspace_.impulses,
                          st.dt_n > 0 ? st.dt_n : st.dt_next);
     if (options_.write && (flags_.frame_due || (signal != 0 && flags_.frames_left)))
       rc->write_frame_pieces(StepView{model_, times_, energies_}, output_dir());
@@ -434,7 +433,9 @@ bool Simulation::step() {
   const Model& written = options_.ranks && options_.ranks->output_model()
                              ? *options_.ranks->output_model()
                              : model_;
-  const StepView view{written, times_, energies_};
+  const StepView view{written, times_, energies_,
+                      options_.ranks ? options_.ranks->probe_sums() : nullptr,
+                      options_.ranks ? options_.ranks->probe_moments() : nullptr};
   std::unique_ptr<OutputWriter::Counters> stop_counters;
   if (writer_ && signal != 0 && !final) {
     writer_->write(view, false);

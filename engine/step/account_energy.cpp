@@ -16,9 +16,11 @@
 // for penalty springs ringing at omega dt ~ 1.8 that were stable
 // (test_penalty). An unstable run still shows as a growing energy_error.
 //
-// Sums run over fixed node leaves per body, in order (energy_terms.hpp): the
-// same result for any thread count and any division between MPI ranks.
-#include <tbb/parallel_for.h>
+// Per body, the nodes' terms go into folded sums (energy_terms.hpp,
+// model/folded_sum.hpp): the same result for any thread count and any
+// division between MPI ranks.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
@@ -33,23 +35,29 @@ namespace {
 
 using Sums = EnergySums;
 
-// A body's nodes [first, first + count): its leaves in parallel, each in
-// node order, then the leaf sums left to right (energy_terms.hpp).
-Sums body_sums(const Model& m, const StepTimes& st, int first, int count,
-               std::vector<Sums>& leaves) {
-  const int n = (count + kEnergyLeaf - 1) / kEnergyLeaf;
-  leaves.resize(static_cast<std::size_t>(n));  // keeps its capacity
-  {
-    const ParallelRegion timed;  // model/parallel_region.hpp
-    tbb::parallel_for(0, n, [&](int k) {
-      const int i0 = first + k * kEnergyLeaf;
-      leaves[static_cast<std::size_t>(k)] =
-          leaf_energy_sum(m.state, st, i0, std::min(first + count, i0 + kEnergyLeaf));
-    });
-  }
-  Sums acc{};
-  for (const Sums& l : leaves) add_energy_terms(acc, l);
-  return acc;
+// The folds' bounds stand 2^4 above the last step's largest term: a term
+// may grow 16-fold from one step to the next before the sums are redone,
+// and a million nodes' sum is within 2^-40 of its largest term
+// (model/folded_sum.hpp).
+constexpr int kFoldMargin = 4;
+
+// The folds of nodes [first, last) that `owned` marks (all if null), in
+// parallel: the folds add exactly, so TBB's splits do not show.
+EnergyFolds fold_nodes(const Model& m, const StepTimes& st, int first, int last,
+                       const EnergyBounds& b, const std::vector<char>* owned) {
+  const ParallelRegion timed;  // model/parallel_region.hpp
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int>(first, last, 1024), EnergyFolds{},
+      [&](const tbb::blocked_range<int>& r, EnergyFolds acc) {
+        for (int i = r.begin(); i < r.end(); ++i)
+          if (!owned || (*owned)[static_cast<std::size_t>(i)])
+            acc.add(node_energy_terms(m.state, st, i), b);
+        return acc;
+      },
+      [](EnergyFolds x, const EnergyFolds& y) {
+        x.add(y);
+        return x;
+      });
 }
 
 // A rod's rotations (step/rod_rotations.cpp): the moments' work by the same
@@ -77,6 +85,52 @@ void rod_sums(const Model& m, const StepTimes& st, const RodBatch& b, Sums& acc)
 
 }  // namespace
 
+void sum_node_energies(const Model& m, const StepTimes& st, const EnergyParts& parts,
+                       std::vector<EnergyExponents>& exponents, std::vector<EnergySums>& sums) {
+  const std::size_t nb = m.bodies.size();
+  if (exponents.size() != nb) {  // the first step: the smallest bounds (redone at once)
+    EnergyExponents lowest;
+    lowest.fill(FoldBound::kMinExponent);
+    exponents.assign(nb, lowest);
+  }
+  sums.assign(nb, EnergySums{});
+  auto terms = [&](std::size_t b) {
+    return parts.body_nodes ? (*parts.body_nodes)[b] : m.bodies[b].node_count;
+  };
+  thread_local std::vector<EnergyFolds> folds;  // keeps its capacity: the step allocates nothing
+  folds.resize(nb);
+  for (int pass = 0;; ++pass) {
+    for (std::size_t b = 0; b < nb; ++b) {
+      const Body& body = m.bodies[b];
+      EnergyBounds bounds;
+      for (std::size_t k = 0; k < bounds.size(); ++k)
+        bounds[k] = FoldBound(exponents[b][k], terms(b));
+      folds[b] = body.type == BodyType::surface
+                     ? EnergyFolds{}
+                     : fold_nodes(m, st, body.first_node, body.first_node + body.node_count,
+                                  bounds, parts.owned);
+    }
+    if (parts.reduce) parts.reduce(folds);
+    // A term beyond its bound: the folds of that sum are not exact; redo
+    // every body with bounds from this step's largest terms (all parts
+    // see the same reduced largest terms, so all redo). The next step's
+    // bounds likewise, kFoldMargin above; they follow the terms down by
+    // one binary order a step at most, so that a term that comes and goes
+    // (a contact chattering) does not have the sums redone each time it
+    // returns.
+    bool redo = false;
+    for (std::size_t b = 0; b < nb; ++b)
+      for (std::size_t k = 0; k < exponents[b].size(); ++k) {
+        const FoldedSum& f = folds[b].f[k];
+        int& e = exponents[b][k];
+        if (pass == 0 && f.finite() && !f.within(FoldBound(e, terms(b)))) redo = true;
+        e = std::max(FoldBound::exponent_for(f.max_abs(), kFoldMargin), e - 1);
+      }
+    if (!redo) break;
+  }
+  for (std::size_t b = 0; b < nb; ++b) sums[b] = folds[b].values();
+}
+
 void account_energy(Model& m, const StepTimes& st, Energies& e,
                     const std::vector<EnergySums>* node_sums) {
   auto& s = m.state;
@@ -87,15 +141,18 @@ void account_energy(Model& m, const StepTimes& st, Energies& e,
   // Contact terms accumulate in the (persistent) totals of Energies.
   double contact_work = e.contact_work, friction = e.friction;
   double surface_work = e.external - e.external_nodal;
-  // The leaf sums' buffer, kept from step to step (the step allocates
-  // nothing once running).
-  thread_local std::vector<Sums> leaves;
+  // One process: the node sums here (an MPI rank has them from
+  // RankCoupling::sum_energies). The buffer keeps its capacity.
+  thread_local std::vector<EnergySums> own_sums;
+  if (!node_sums) {
+    sum_node_energies(m, st, EnergyParts{}, e.fold_exponents, own_sums);
+    node_sums = &own_sums;
+  }
   for (int b = 0; b < nb; ++b) {
     const Body& body = m.bodies[b];
     // A surface has no nodes (a rank's share of a body may have none).
     if (body.type == BodyType::surface) continue;
-    Sums sm = node_sums ? (*node_sums)[static_cast<std::size_t>(b)]
-                        : body_sums(m, st, body.first_node, body.node_count, leaves);
+    Sums sm = (*node_sums)[static_cast<std::size_t>(b)];
     for (const RigidBody& rb : m.rigid) {
       if (rb.body != b) continue;
       // A free rigid body's kinetic energy from its own mass and inertia

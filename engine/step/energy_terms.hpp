@@ -1,17 +1,17 @@
 // One node's terms of the energy balance at t^n (account_energy.cpp), and
-// the fixed order they are added in: per body, leaves of kEnergyLeaf
-// consecutive nodes, each summed node by node from zero, then the leaf
-// sums added left to right. The order depends on the node numbering
-// alone, not on the threads, nor on how the nodes fall to MPI ranks (issue
-// 17): a rank that holds a whole leaf sums it itself, the nodes of a leaf
-// divided between ranks are summed on one (ranks/mpi_coupling.cpp). Every
-// one of them computes a term with this function, so the terms are the
-// same bits wherever they are computed.
+// how they are summed per body: each term into a folded sum
+// (model/folded_sum.hpp) whose bound all parts agree on, so that the sum
+// is the same bits for any thread count and any division of the nodes
+// between MPI ranks (issue 17), each rank folding the nodes it owns and
+// one reduction adding the folds (ranks/mpi_coupling.cpp). Every rank
+// computes a term with this function, so a term is the same bits wherever
+// it is computed.
 #pragma once
 
 #include <array>
 #include <cstddef>
 
+#include "model/folded_sum.hpp"
 #include "model/model.hpp"
 #include "model/step_types.hpp"
 
@@ -19,8 +19,6 @@ namespace impact {
 
 // kinetic, internal, hourglass, external, contact work, friction, surface work
 using EnergySums = std::array<double, 7>;
-
-inline constexpr int kEnergyLeaf = 2048;
 
 inline void add_energy_terms(EnergySums& acc, const EnergySums& t) {
   for (std::size_t k = 0; k < acc.size(); ++k) acc[k] += t[k];
@@ -71,11 +69,23 @@ inline EnergySums node_energy_terms(const NodalState& s, const StepTimes& st, in
   return t;
 }
 
-// The sum of nodes [first, last) in order, from zero: one leaf.
-inline EnergySums leaf_energy_sum(const NodalState& s, const StepTimes& st, int first, int last) {
-  EnergySums acc{};
-  for (int i = first; i < last; ++i) add_energy_terms(acc, node_energy_terms(s, st, i));
-  return acc;
-}
+// A body's sums of its nodes' terms, folded (model/folded_sum.hpp): the
+// same bits for any split of its nodes into parts.
+using EnergyBounds = std::array<FoldBound, std::tuple_size_v<EnergySums>>;
+struct EnergyFolds {
+  std::array<FoldedSum, std::tuple_size_v<EnergySums>> f;
+
+  void add(const EnergySums& t, const EnergyBounds& b) {
+    for (std::size_t k = 0; k < f.size(); ++k) f[k].add(t[k], b[k]);
+  }
+  void add(const EnergyFolds& o) {
+    for (std::size_t k = 0; k < f.size(); ++k) f[k].add(o.f[k]);
+  }
+  EnergySums values() const {
+    EnergySums v;
+    for (std::size_t k = 0; k < f.size(); ++k) v[k] = f[k].value();
+    return v;
+  }
+};
 
 }  // namespace impact

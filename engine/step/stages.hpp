@@ -5,6 +5,9 @@
 // advance_positions, account_energy (here), write_outputs (output/).
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include "contact/contact.hpp"
 #include "elements/compute_internal_forces.hpp"
 #include "model/model.hpp"
@@ -53,10 +56,25 @@ void advance_positions(Model& m, const StepTimes& st);
 // W^n = W^{n-1} + 1/2 (x^n - x^{n-1}) . (f^{n-1} + f^n) for internal,
 // hourglass and external forces; kinetic energy from v^n (a free rigid
 // body's: 1/2 M V^{n-1/2} . V^{n+1/2} + 1/2 omega^{n-1/2} . I omega^{n+1/2}).
-// node_sums: each body's sums of node_energy_terms (energy_terms.hpp) in
-// the one-process order, summed across MPI ranks (ranks/mpi_coupling.cpp);
-// null: summed here.
+// node_sums: each body's sums of node_energy_terms (energy_terms.hpp),
+// summed across MPI ranks (ranks/mpi_coupling.cpp); null: summed here.
 void account_energy(Model& m, const StepTimes& st, Energies& e,
                     const std::vector<EnergySums>* node_sums = nullptr);
+
+// Who sums which nodes' energy terms: in one process, all; an MPI rank
+// folds those it owns and `reduce` adds every rank's folds (ranks/).
+struct EnergyParts {
+  const std::vector<char>* owned = nullptr;      // per node: folded here (null: every node)
+  const std::vector<int>* body_nodes = nullptr;  // per body: its nodes in the whole model
+  std::function<void(std::vector<EnergyFolds>&)> reduce;  // null: one part
+};
+
+// Per body, the sum of node_energy_terms over its nodes, reproducibly
+// (energy_terms.hpp): folded with bounds 2^exponents (per body and term,
+// the state Energies::fold_exponents carries from step to step); where a
+// term exceeded its bound, all are summed again with bounds from the
+// step's largest terms. Collective when `parts.reduce` is.
+void sum_node_energies(const Model& m, const StepTimes& st, const EnergyParts& parts,
+                       std::vector<EnergyExponents>& exponents, std::vector<EnergySums>& sums);
 
 }  // namespace impact

@@ -22,6 +22,7 @@ impact_add_test(test_cli cli/test_cli.cpp impact_engine)
 target_compile_definitions(test_cli PRIVATE IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   $<$<BOOL:${IMPACT_MPI}>:IMPACT_MPI>)
 impact_add_test(test_exact_sum model/test_exact_sum.cpp impact_model)
+impact_add_test(test_folded_sum model/test_folded_sum.cpp impact_model)
 impact_add_test(test_partition ranks/test_partition.cpp impact_engine)
 impact_add_test(test_exchange_plan ranks/test_exchange_plan.cpp impact_engine)
 impact_add_test(test_local_model ranks/test_local_model.cpp impact_engine)

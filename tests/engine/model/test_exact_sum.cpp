@@ -140,5 +140,25 @@ TEST(ExactSum, AgreesWithALoopOnBenignTerms) {
   EXPECT_NE(exact(xs), 0.0);
 }
 
+// to_words / from_words: registers added as integers, word by word (what
+// MPI_SUM on int64 does with them), are the merged register.
+TEST(ExactSum, WordsAddAsRegisters) {
+  const std::vector<double> xs = wild_terms(30000, 21);
+  const double reference = exact(xs);
+  std::vector<std::int64_t> total(ExactSum::kWords, 0), words(ExactSum::kWords);
+  for (std::size_t part = 0; part < 7; ++part) {
+    ExactSum p;
+    for (std::size_t i = part; i < xs.size(); i += 7) p.add(xs[i]);
+    p.to_words(words.data());
+    for (int k = 0; k < ExactSum::kWords; ++k) total[k] += words[k];
+  }
+  EXPECT_EQ(bits(ExactSum::from_words(total.data()).value()), bits(reference));
+  ExactSum nan;
+  nan.add(std::numeric_limits<double>::quiet_NaN());
+  nan.to_words(words.data());
+  for (int k = 0; k < ExactSum::kWords; ++k) total[k] += words[k];
+  EXPECT_TRUE(std::isnan(ExactSum::from_words(total.data()).value()));
+}
+
 }  // namespace
 }  // namespace impact

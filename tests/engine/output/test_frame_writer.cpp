@@ -332,7 +332,7 @@ TEST_F(FrameWriterTest, PvdListsEntriesInOrderWithExactTimes) {
     const double t = std::strtod(xml.substr(pos, end - pos).c_str(), nullptr);
     EXPECT_EQ(t, times[i]) << xml.substr(pos, end - pos);
     EXPECT_EQ(std::signbit(t), std::signbit(times[i]));
-    char name[64];
+    char name[80];  // room for any size_t: GCC checks that (-Wformat-truncation)
     std::snprintf(name, sizeof name, "\" group=\"\" part=\"0\" file=\"frames/bar_%06zu.vtu\"/>",
                   i);
     EXPECT_EQ(xml.compare(end, std::strlen(name), name), 0) << xml.substr(end, 80);

@@ -2,15 +2,18 @@
 // rank's model is built in one process from the same partition, runs the
 // element pass on its own elements, receives the other slots from the
 // one-process pass by its links, and must then hold the one-process forces
-// bit for bit at every node it holds, its own slots and its element steps.
+// bit for bit at every node it holds, its own slots and its element steps;
+// its energy terms folded and added to the others' are the one-process sums.
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <set>
 
 #include "ranks/exchange_plan.hpp"
 #include "ranks/local_model.hpp"
 #include "ranks_test_support.hpp"
+#include "step/stages.hpp"
 
 namespace impact {
 namespace {
@@ -79,14 +82,40 @@ void check_ranks(const std::string& element, int ranks) {
   // Every node owned exactly once; something crossed between ranks.
   EXPECT_EQ(std::set<int>(owners.begin(), owners.end()), std::set<int>{1});
   EXPECT_GT(received, 0);
-  // The energy leaves: each node of the body in exactly one pure leaf of
-  // its owner or among its owner's divided nodes.
-  long pure = 0, divided = 0;
-  for (const LocalModel& lm : local) {
-    for (const auto& [first, last] : lm.my_leaves) pure += last - first;
-    divided += static_cast<long>(lm.my_divided_nodes.size());
+  // The energy sums (step/energy_terms.hpp): every rank folds the nodes it
+  // owns; its folds added to the others' are the one-process sums, bit for
+  // bit. A state where the kinetic, internal and hourglass terms are all
+  // non-zero and of both signs.
+  auto motion = [](int g) { return Vec3(std::sin(g), std::cos(3.0 * g), 1e-3 * (g % 17 - 8)); };
+  StepTimes st;
+  st.dt_prev = st.dt_n = 1e-7;
+  for (int g = 0; g < whole.state.size(); ++g) whole.state.v_old[g] = motion(g);
+  std::vector<EnergyExponents> bounds;
+  std::vector<EnergySums> sums;
+  sum_node_energies(whole, st, EnergyParts{}, bounds, sums);  // sets bounds for these terms
+  sum_node_energies(whole, st, EnergyParts{}, bounds, sums);  // and sums within them
+  std::vector<EnergyFolds> total(whole.bodies.size());
+  int parts = 0;
+  for (LocalModel& lm : local) {
+    for (int i = 0; i < lm.model.state.size(); ++i)
+      lm.model.state.v_old[i] = motion(lm.global_node[i]);
+    std::vector<EnergyExponents> e = bounds;
+    std::vector<EnergySums> unused;
+    EnergyParts part{&lm.owned, &lm.body_count, [&](std::vector<EnergyFolds>& f) {
+                       ++parts;
+                       for (std::size_t b = 0; b < f.size(); ++b) total[b].add(f[b]);
+                     }};
+    sum_node_energies(lm.model, st, part, e, unused);
   }
-  EXPECT_EQ(pure + divided, whole.state.size());
+  EXPECT_EQ(parts, ranks);  // each rank's folds once: within the bounds, no sum redone
+  for (std::size_t b = 0; b < sums.size(); ++b) {
+    EXPECT_NE(sums[b][0], 0.0);
+    EXPECT_NE(sums[b][1], 0.0);
+    for (std::size_t k = 0; k < sums[b].size(); ++k)
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(total[b].values()[k]),
+                std::bit_cast<std::uint64_t>(sums[b][k]))
+          << "body " << b << " term " << k << ": " << total[b].values()[k] << " vs " << sums[b][k];
+  }
 }
 
 TEST(LocalModel, Hex8RanksGatherTheOneProcessForces) { check_ranks("hex8", 2); }
