@@ -75,8 +75,12 @@ using EnergyBounds = std::array<FoldBound, std::tuple_size_v<EnergySums>>;
 struct EnergyFolds {
   std::array<FoldedSum, std::tuple_size_v<EnergySums>> f;
 
+  // A zero term is skipped: folding it would add +0 to each fold, which
+  // changes no sum (the folds are never -0: a fold's terms and sums are
+  // +0 when they vanish). Most nodes have no external or contact terms.
   void add(const EnergySums& t, const EnergyBounds& b) {
-    for (std::size_t k = 0; k < f.size(); ++k) f[k].add(t[k], b[k]);
+    for (std::size_t k = 0; k < f.size(); ++k)
+      if (t[k] != 0) f[k].add(t[k], b[k]);
   }
   void add(const EnergyFolds& o) {
     for (std::size_t k = 0; k < f.size(); ++k) f[k].add(o.f[k]);
