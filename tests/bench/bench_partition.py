@@ -13,13 +13,17 @@ Per scene and rank count it prints the largest rank's cost per cycle (the
 elements' measured costs, tests/bench/README.md), the imbalance, the shared
 nodes, the largest rank's bytes received a step, and a projected step time
 and speed-up over one rank:
-    t(N) = max_r cost_r + max_r bytes_r / B + 2 k L
+    t(N) = max_r cost_r + max_r bytes_r / B + 2 k L + 2 ceil(log2 N) L
 with the network figures ASSUMED, not measured: B = 10 GB/s, L = 2 us a
-message, k = 6 neighbour ranks (a 3D partition's faces) each way. Contact
+message, k = 6 neighbour ranks (a 3D partition's faces) each way; the
+last term is the step's two collectives (the element check's
+MPI_Allgather, the energy sums' and flags' MPI_Allreduce), of a few
+hundred bytes each, taken as log2 N rounds of one message. Contact
 and the node stages are left out (the element pass is most of a step on
 these scenes). Not a ctest test: it prints, it does not pass or fail.
 """
 import argparse
+import math
 import os
 import re
 import subprocess
@@ -75,12 +79,13 @@ def main_with(binary, rank_counts, cells):
             for n in rank_counts:
                 cost, total, imbalance, shared, received = partition(binary, scene, n, sets)
                 one = total if one is None else one
-                t = cost + received / BANDWIDTH + 2 * NEIGHBOURS * LATENCY
+                t = (cost + received / BANDWIDTH + 2 * NEIGHBOURS * LATENCY +
+                     2 * math.ceil(math.log2(n)) * LATENCY)
                 print("| %s | %d | %.4g | %.3f | %d | %.1f | %.1f | %.1f |" %
                       (name, n, cost * 1e6, imbalance, shared, received / 1024, t * 1e6,
                        one / t), flush=True)
-    print("network ASSUMED: %.0f GB/s, %.0f us a message, %d neighbours each way"
-          % (BANDWIDTH / 1e9, LATENCY * 1e6, NEIGHBOURS))
+    print("network ASSUMED: %.0f GB/s, %.0f us a message, %d neighbours each way, "
+          "2 collectives of log2 N messages a step" % (BANDWIDTH / 1e9, LATENCY * 1e6, NEIGHBOURS))
 
 
 if __name__ == "__main__":
