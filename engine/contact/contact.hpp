@@ -70,12 +70,23 @@ struct ContactWorkspace {
 void detect_contacts(const Model& m, const StepTimes& st, std::vector<ContactPoint>& out,
                      ContactWorkspace& ws);
 
+// One node's penalty force against an analytic surface, as its pair's sums
+// take it (for MPI ranks, which re-sum a pair's nodes in node order:
+// ranks/mpi_coupling.cpp).
+struct PenaltyRecord {
+  int pair, node;
+  double fn;  // |normal force|
+  Vec3 ft;    // tangential force
+};
+
 // Penalty pairs: spring forces at x^n into f_contact (and the per-node
 // contact arrays, reset here for the step), before predict_velocities;
 // body_contacts: the penalty body pairs' contacts with g^n < 0
-// (BodyContactSearch::detect_penalty).
+// (BodyContactSearch::detect_penalty). surface_records, if given: cleared
+// and given every node's force against an analytic surface.
 void apply_penalty_contacts(Model& m, const StepTimes& st,
-                            const std::vector<ContactPoint>& body_contacts);
+                            const std::vector<ContactPoint>& body_contacts,
+                            std::vector<PenaltyRecord>* surface_records = nullptr);
 
 // Impulses P at the velocity level (bi-potential law) so that
 // v^{n+1/2} = v* + M^{-1} P obeys g^{n+1} >= 0 and Coulomb's law; per pair

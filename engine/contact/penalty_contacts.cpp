@@ -41,8 +41,10 @@ PenaltyForce penalty_force(double k, double gap, const Vec3& n, const Vec3& u, d
 }  // namespace
 
 void apply_penalty_contacts(Model& m, const StepTimes& st,
-                            const std::vector<ContactPoint>& body_contacts) {
+                            const std::vector<ContactPoint>& body_contacts,
+                            std::vector<PenaltyRecord>* surface_records) {
   auto& s = m.state;
+  if (surface_records) surface_records->clear();
   for (auto& p : m.contacts) {
     p.normal_force = 0;
     p.tangential_force = Vec3::Zero();
@@ -79,9 +81,13 @@ void apply_penalty_contacts(Model& m, const StepTimes& st,
       if (sp.gap >= 0) continue;
       const double k = pair.springs_a.stiffness(j, sp.normal);
       if (!(k > 0)) continue;
-      add(pair, i,
+      const PenaltyForce f =
           penalty_force(k, sp.gap, sp.normal, s.v[i] - surf.surface_velocity(sp.closest),
-                        s.mass[i], pair.mu, dtn));
+                        s.mass[i], pair.mu, dtn);
+      add(pair, i, f);
+      if (surface_records)
+        surface_records->push_back(
+            {static_cast<int>(&pair - m.contacts.data()), i, f.normal.norm(), f.tangent});
       s.fc_surface_velocity[i] = surf.surface_velocity(sp.closest);
     }
   }

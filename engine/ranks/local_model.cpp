@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "model/boundary.hpp"
 #include "model/model_arrays.hpp"
@@ -37,9 +38,6 @@ std::string ranks_unsupported(const Model& m) {
   if (!m.rods.empty()) return "rods (element: rod)";
   for (const ElementBatch& b : m.batches)
     if (b.erodes()) return "erosion (a material with erosion)";
-  for (const ContactPair& c : m.contacts)
-    if (c.penalty && c.kind != ContactPair::Kind::bodies)
-      return "penalty contact against a surface or a ball (the contact '" + c.name + "')";
   return {};
 }
 
@@ -234,6 +232,20 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   // the boundary can reach the ball); between bodies, as they are
   // (body-local ids). Motions: their local nodes.
   m.contacts = whole.contacts;
+  // A penalty pair's springs, per node of body a in body-local ids: this
+  // rank's nodes of the body (the whole range where the body keeps it).
+  for (ContactPair& c : m.contacts) {
+    if (!c.penalty || c.kind != ContactPair::Kind::surface) continue;
+    const Body &wb = whole.bodies[c.a], &lb = m.bodies[c.a];
+    const ContactPair::PenaltySprings all = c.springs_a;
+    c.springs_a.density.resize(static_cast<std::size_t>(lb.node_count));
+    c.springs_a.area.resize(static_cast<std::size_t>(lb.node_count));
+    for (int j = 0; j < lb.node_count; ++j) {
+      const auto g = static_cast<std::size_t>(lm.global_node[lb.first_node + j] - wb.first_node);
+      c.springs_a.density[j] = all.density[g];
+      c.springs_a.area[j] = all.area[g];
+    }
+  }
   std::vector<int> held_of(nn, -1);
   for (int i = 0; i < nl; ++i)
     if (lm.held[i]) held_of[lm.global_node[i]] = i;
@@ -255,6 +267,33 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   for (Probe& pr : m.probes) pr.nodes = to_local(pr.nodes, local_of);
   lm.initial_energy = initial_kinetic_energy(whole);
   return lm;
+}
+
+void keep_for_outputs(Model& whole) {
+  // Positions stay (their count is the summary's node count); the node
+  // arrays the step and the frames read go.
+  auto drop = [](auto& a) { std::decay_t<decltype(a)>().swap(a); };
+  NodalState& s = whole.state;
+  for_each_nodal_array(s, [&](auto& a, const char*) {
+    if (&a != &s.x) drop(a);
+  });
+  drop(s.mass);
+  drop(s.inv_mass);
+  drop(whole.info.X);
+  drop(whole.info.constraint);
+  drop(whole.info.prescribed);
+  drop(whole.corner_f_int);
+  drop(whole.corner_f_hg);
+  drop(whole.corner_of_node);
+  drop(whole.node_corner_start);
+  // Batches keep their connectivity (the element count) and live flags
+  // (whether they erode); their points' and reference arrays go.
+  for (ElementBatch& b : whole.batches) {
+    for_each_batch_array(b, [&](auto& a, const char*) {
+      if (static_cast<const void*>(&a) != static_cast<const void*>(&b.alive)) drop(a);
+    });
+    for_each_batch_reference_array(b, [&](auto& a, const char*) { drop(a); });
+  }
 }
 
 }  // namespace impact

@@ -57,4 +57,11 @@ std::string ranks_unsupported(const Model& m);
 // Rank `rank`'s share of `whole` divided by `p`.
 LocalModel make_local_model(const Model& whole, const Partition& p, int rank);
 
+// Rank 0's whole model as its outputs read it on MPI ranks (history rows
+// from the probes' reduced sums, frames in pieces from the rank's own
+// model, summary.json): its definition, bodies, probes, contacts,
+// connectivity and positions; the nodes' and elements' other arrays freed
+// (about 1.4 kB an element of a hex8 j2 box).
+void keep_for_outputs(Model& whole);
+
 }  // namespace impact

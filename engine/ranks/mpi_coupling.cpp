@@ -203,7 +203,8 @@ void MpiCoupling::reduce_probe_sums(ProbeNodeSums& p, bool boxes) {
 }
 
 void MpiCoupling::gather_outputs(const StepView& local, const std::vector<ContactPoint>& contacts,
-                                 const std::vector<Vec3>& impulses, double dt_n) {
+                                 const std::vector<Vec3>& impulses, double dt_n,
+                                 const std::vector<PenaltyRecord>& penalty) {
   const CommTimer timed(gather_seconds_);
   const Model& m = local.model();
   // The probes' node sums (write_outputs.hpp): each rank's owned nodes,
@@ -233,6 +234,13 @@ void MpiCoupling::gather_outputs(const StepView& local, const std::vector<Contac
     send_.insert(send_.end(),
                  {static_cast<double>(cp.pair), static_cast<double>(lm_.global_node[cp.node]), fn,
                   ft.x(), ft.y(), ft.z()});
+  }
+  // Penalty springs against surfaces likewise (a pair is one method or
+  // the other).
+  for (const PenaltyRecord& r : penalty) {
+    if (!lm_.owned[r.node]) continue;
+    send_.insert(send_.end(), {static_cast<double>(r.pair), static_cast<double>(lm_.global_node[r.node]),
+                               r.fn, r.ft.x(), r.ft.y(), r.ft.z()});
   }
   int count = static_cast<int>(send_.size());
   std::vector<int> counts(lm_.rank == 0 ? lm_.ranks : 0), displs(counts.size());

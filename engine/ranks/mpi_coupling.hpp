@@ -46,7 +46,8 @@ class MpiCoupling final : public RankCoupling {
   // Rank 0: the whole model the outputs are written from.
   void keep_output_model(std::unique_ptr<Model> whole) { whole_ = std::move(whole); }
   void gather_outputs(const StepView& local, const std::vector<ContactPoint>& contacts,
-                      const std::vector<Vec3>& impulses, double dt_n) override;
+                      const std::vector<Vec3>& impulses, double dt_n,
+                      const std::vector<PenaltyRecord>& penalty) override;
   const ProbeNodeSums* probe_sums() const override { return &probe_sums_; }
   const ProbeNodeSums* probe_moments() const override { return &probe_moments_; }
   void write_frame_pieces(const StepView& local, const std::string& dir) override;

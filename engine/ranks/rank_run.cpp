@@ -39,8 +39,12 @@ std::unique_ptr<Simulation> rank_simulation(Model whole, RunOptions options,
   options.contact_model = &whole;
   if (rank != 0) options.quiet = true;
   auto sim = std::make_unique<Simulation>(std::move(local), options);
-  // Rank 0 writes the outputs from the whole model; the others drop it.
-  if (rank == 0) coupling->keep_output_model(std::make_unique<Model>(std::move(whole)));
+  // Rank 0 writes the outputs from what they read of the whole model (its
+  // arrays freed); the others drop it.
+  if (rank == 0) {
+    keep_for_outputs(whole);
+    coupling->keep_output_model(std::make_unique<Model>(std::move(whole)));
+  }
   return sim;
 }
 

@@ -54,9 +54,11 @@ class RankCoupling {
   // Collective, when a history row is due: the probes' node sums of all
   // ranks (probe_sums, probe_moments; write_outputs.hpp) from each rank's
   // model at t^n, and on rank 0's output model the pairs' force sums from
-  // the contacts' impulses over dt_n.
+  // the contacts' impulses over dt_n and the penalty forces against
+  // surfaces.
   virtual void gather_outputs(const StepView& local, const std::vector<ContactPoint>& contacts,
-                              const std::vector<Vec3>& impulses, double dt_n) = 0;
+                              const std::vector<Vec3>& impulses, double dt_n,
+                              const std::vector<PenaltyRecord>& penalty) = 0;
   virtual const ProbeNodeSums* probe_sums() const = 0;
   virtual const ProbeNodeSums* probe_moments() const = 0;
   // When a frame is due, on every rank: its pieces of the frame from its

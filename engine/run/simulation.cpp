@@ -75,24 +75,27 @@ Simulation::Simulation(Model model, RunOptions options)
   // sum_i N_i^2 <= 1, true of the closest point's N_i; of mortar weights
   // (mortar.hpp, which may be negative) measured <= 1.000001 on the patch
   // test and 0.9993 on bench_contact's block on block.
-  for (const ContactPair& p : model_.contacts) {
+  // On MPI ranks from the whole model (every rank the same step); a rank's
+  // springs are its nodes' (ranks/local_model.cpp).
+  const Model& springs_model = options_.contact_model ? *options_.contact_model : model_;
+  for (const ContactPair& p : springs_model.contacts) {
     if (!p.penalty) continue;
     const bool bodies = p.kind == ContactPair::Kind::bodies;
     auto lightest = [&](int body) {
       double w = 0;
-      const Body& b = model_.bodies[body];
+      const Body& b = springs_model.bodies[body];
       for (int j = 0; j < b.node_count; ++j)
-        w = std::max(w, model_.state.inv_mass[b.first_node + j]);
+        w = std::max(w, springs_model.state.inv_mass[b.first_node + j]);
       return w;
     };
     for (int side = 0; side < (bodies ? 2 : 1); ++side) {
-      const Body& b = model_.bodies[side == 0 ? p.a : p.b];
+      const Body& b = springs_model.bodies[side == 0 ? p.a : p.b];
       const auto& springs = side == 0 ? p.springs_a : p.springs_b;
       const double other = bodies ? lightest(side == 0 ? p.b : p.a) : 0.0;
       for (int j = 0; j < b.node_count; ++j)
         penalty_k_over_m_ =
             std::max(penalty_k_over_m_, springs.density[j] * springs.area[j].norm() *
-                                            (model_.state.inv_mass[b.first_node + j] + other));
+                                            (springs_model.state.inv_mass[b.first_node + j] + other));
     }
   }
   refuse_initial_overlaps();
@@ -364,7 +367,8 @@ bool Simulation::step() {
   apply_loads(model_, st);  // prescribed motion needs dt_next
   lap(1);
   body_search_.detect_penalty(model_, penalty_contacts_);
-  apply_penalty_contacts(model_, st, penalty_contacts_);
+  apply_penalty_contacts(model_, st, penalty_contacts_,
+                         options_.ranks ? &penalty_records_ : nullptr);
   lap(3);
   predict_velocities(model_, st);
   lap(2);
@@ -426,7 +430,7 @@ bool Simulation::step() {
   if (RankCoupling* rc = options_.ranks) {
     if (flags_.row_due || signal != 0)
       rc->gather_outputs(StepView{model_, times_, energies_}, contacts_, contact_workspace_.impulses,
-                         st.dt_n > 0 ? st.dt_n : st.dt_next);
+                         st.dt_n > 0 ? st.dt_n : st.dt_next, penalty_records_);
     if (options_.write && (flags_.frame_due || (signal != 0 && flags_.frames_left)))
       rc->write_frame_pieces(StepView{model_, times_, energies_}, output_dir());
   }

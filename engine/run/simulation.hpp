@@ -127,6 +127,7 @@ class Simulation {
   RunResult result_;
   std::vector<ContactPoint> contacts_;
   std::vector<ContactPoint> penalty_contacts_;  // penalty body pairs, g^n < 0
+  std::vector<PenaltyRecord> penalty_records_;  // MPI ranks: penalty forces against surfaces
   BodyContactSearch body_search_;
   RodContactSearch rod_search_;
   ContactWorkspace contact_workspace_;  // the contact stages' buffers, kept across steps

@@ -126,6 +126,11 @@ if(IMPACT_MPI)
   impact_ranks_test(block_on_block_friction_2 tests/engine/ranks/block_on_block.yaml 2 1)
   impact_ranks_test(block_on_block_friction_3x2 tests/engine/ranks/block_on_block.yaml 3 2)
   impact_ranks_test(rigid_ball_on_plate_2 demos/rigid/ball_on_plate.yaml 2 1 end_time=20e-6)
+  # Penalty springs against a surface: each rank its nodes, the pair's
+  # force re-summed on rank 0 in node order.
+  impact_ranks_test(bar_penalty_3 demos/bar/bar.yaml 3 1 contacts.0.method=penalty)
+  impact_ranks_test(rubber_friction_penalty_2 demos/seeds/rubber_block.yaml 2 1
+                    contacts.0.method=penalty end_time=0.005)
   # Checkpoints per rank: the ranked run's folder resumed from its last
   # checkpoints gives the same outputs; another rank count is refused.
   add_test(NAME ranks_resume_bar_2

@@ -13,6 +13,7 @@
 #include "ranks/exchange_plan.hpp"
 #include "ranks/local_model.hpp"
 #include "ranks_test_support.hpp"
+#include "output/write_outputs.hpp"
 #include "step/stages.hpp"
 
 namespace impact {
@@ -122,6 +123,24 @@ TEST(LocalModel, Hex8RanksGatherTheOneProcessForces) { check_ranks("hex8", 2); }
 TEST(LocalModel, Hex8OnFiveRanks) { check_ranks("hex8", 5); }
 TEST(LocalModel, Tet4OnThreeRanks) { check_ranks("tet4", 3); }
 TEST(LocalModel, Hex8FullOnThreeRanks) { check_ranks("hex8_full", 3); }
+
+// Rank 0's whole model kept for the outputs: what they read stays (the
+// counts, the history's columns), the step's arrays go.
+TEST(LocalModel, KeptForOutputs) {
+  Model m = test::distorted_box({4, 3, 2});
+  const int nodes = m.state.size();
+  const int elements = m.element_count();
+  const std::vector<std::string> columns = history_columns(m);
+  keep_for_outputs(m);
+  EXPECT_EQ(m.state.size(), nodes);
+  EXPECT_EQ(m.element_count(), elements);
+  EXPECT_EQ(history_columns(m), columns);
+  EXPECT_EQ(m.state.v.capacity(), 0u);
+  EXPECT_EQ(m.state.f_int_old.capacity(), 0u);
+  EXPECT_EQ(m.corner_f_int.capacity(), 0u);
+  EXPECT_EQ(m.batches[0].stress.capacity(), 0u);
+  EXPECT_EQ(m.batches[0].grad0.capacity(), 0u);
+}
 
 // What the first version does not divide is refused, by name.
 TEST(LocalModel, RefusesWhatItCannotDivide) {
