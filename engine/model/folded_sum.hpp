@@ -24,7 +24,8 @@
 // Each term adds 8 flops and a compare, no branch and no table (ExactSum,
 // model/exact_sum.hpp, is exact without a bound, at several times the
 // cost). The bound is the caller's to agree on and to check: max_abs()
-// says whether it held (else the sum is to be redone with bound_for()).
+// says whether it held (else the sum is to be redone with a bound from
+// FoldBound::exponent_for()).
 // Needs IEEE doubles rounding to nearest, without FMA contraction
 // (-ffp-contract=off, CMakeLists.txt) nor -ffast-math.
 #pragma once
@@ -63,6 +64,7 @@ class FoldBound {
   // next rarely exceed it).
   static int exponent_for(double max_abs, int margin) {
     if (!(max_abs > 0)) return kMinExponent;
+    if (!(max_abs <= std::numeric_limits<double>::max())) return kMaxExponent;  // inf
     int ex = 0;
     (void)std::frexp(max_abs, &ex);  // max_abs <= 2^ex
     return std::clamp(ex + margin, kMinExponent, kMaxExponent);

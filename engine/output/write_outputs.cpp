@@ -311,9 +311,12 @@ void sum_probe_nodes(const StepView& v, const std::vector<char>* owned, const Pr
       auto& box = out.box[pi];
       for (int i = i0; i < i1; ++i) {
         if (!mine(i)) continue;
+        // + 0.0 makes -0 +0: std::min keeps the first of equal values, so a
+        // -0 and a +0 would otherwise give the one met first, which
+        // depends on the order (ranks) and shows in the row ("-0").
         for (int k = 0; k < 3; ++k) {
-          box[k] = std::min(box[k], st.x[i][k]);
-          box[3 + k] = std::min(box[3 + k], -st.x[i][k]);
+          box[k] = std::min(box[k], st.x[i][k] + 0.0);
+          box[3 + k] = std::min(box[3 + k], -st.x[i][k] + 0.0);
         }
       }
       continue;

@@ -143,12 +143,11 @@ class OutputWriter {
   std::uint64_t history_bytes_ = 0;       // what history.csv holds so far
   bool resumed_ = false;                  // opened by the resume constructor
   bool wrote_row_ = false, wrote_frame_ = false;  // by the last write()
-  unsigned fields_ = 0;
+  unsigned fields_ = 0;                  // output.fields, one bit each (write_outputs.cpp)
   int pieces_ = 0;                       // write_pieces: the ranks (0: one process)
   std::vector<FrameData> piece_layout_;  // write_pieces: per body
   std::string row_;  // the history row being written (keeps its capacity)
-  ProbeNodeSums probe_sums_, probe_moments_;  // one process: its rows' probe sums  // output.fields, one
-                     // bit each (write_outputs.cpp)
+  ProbeNodeSums probe_sums_, probe_moments_;  // one process: its rows' probe sums
   std::chrono::steady_clock::time_point start_, last_progress_;
   bool progress_shown_ = false;
   // Frames: filled on the step's thread into frame_data_ (one per body,

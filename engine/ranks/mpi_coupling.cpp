@@ -191,7 +191,8 @@ void MpiCoupling::reduce_probe_sums(ProbeNodeSums& p, bool boxes) {
   const std::size_t np = p.sums.size();
   if (np == 0) return;
   constexpr int W = ExactSum::kWords, S = ProbeNodeSums::kSlots;
-  std::vector<std::int64_t> words(np * S * W);
+  std::vector<std::int64_t>& words = probe_words_;  // keeps its capacity
+  words.resize(np * S * W);
   for (std::size_t q = 0; q < np; ++q)
     for (int k = 0; k < S; ++k) p.sums[q][k].to_words(&words[(q * S + k) * W]);
   MPI_Allreduce(MPI_IN_PLACE, words.data(), static_cast<int>(words.size()), MPI_INT64_T, MPI_SUM,

@@ -73,6 +73,7 @@ class MpiCoupling final : public RankCoupling {
 
   std::vector<double> send_;
   ProbeNodeSums probe_sums_, probe_moments_;  // the last row's, all ranks'
+  std::vector<std::int64_t> probe_words_;     // their reduction's buffer
   // sum_energies' reduction: its buffer, kept from step to step, and the
   // MPI type and operation that reduce it (made at the first step).
   std::vector<double> fold_buffer_;

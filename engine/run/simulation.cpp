@@ -47,6 +47,7 @@ Simulation::Simulation(Model model, RunOptions options)
   energies_.body_kinetic.assign(nb, 0.0);
   energies_.body_internal.assign(nb, 0.0);
   energies_.body_eroded.assign(nb, 0.0);
+  energies_.fold_exponents = lowest_fold_exponents(nb);
   // An erosion step above an element's step in the initial mesh would erode
   // it before anything moves: refused (README "Failure and erosion").
   if (check_.eroded > 0) {

@@ -37,8 +37,9 @@ struct RunOptions {
   // model. Null: one process.
   RankCoupling* ranks = nullptr;
   // With `ranks`: the whole model, which the contact searches between
-  // bodies are built from (their surfaces and body-local ids; read only by
-  // the constructor).
+  // bodies are built from (their surfaces and body-local ids) and the
+  // penalty springs' bound on the step is taken from (read only by the
+  // constructor).
   const Model* contact_model = nullptr;
 };
 

@@ -88,11 +88,7 @@ void rod_sums(const Model& m, const StepTimes& st, const RodBatch& b, Sums& acc)
 void sum_node_energies(const Model& m, const StepTimes& st, const EnergyParts& parts,
                        std::vector<EnergyExponents>& exponents, std::vector<EnergySums>& sums) {
   const std::size_t nb = m.bodies.size();
-  if (exponents.size() != nb) {  // the first step: the smallest bounds (redone at once)
-    EnergyExponents lowest;
-    lowest.fill(FoldBound::kMinExponent);
-    exponents.assign(nb, lowest);
-  }
+  if (exponents.size() != nb) exponents = lowest_fold_exponents(nb);
   sums.assign(nb, EnergySums{});
   auto terms = [&](std::size_t b) {
     return parts.body_nodes ? (*parts.body_nodes)[b] : m.bodies[b].node_count;
@@ -118,12 +114,15 @@ void sum_node_energies(const Model& m, const StepTimes& st, const EnergyParts& p
     // one binary order a step at most, so that a term that comes and goes
     // (a contact chattering) does not have the sums redone each time it
     // returns.
+    // (The second pass folds the same terms: its largest are the first's,
+    // and the bounds are set once a step.)
+    if (pass > 0) break;
     bool redo = false;
     for (std::size_t b = 0; b < nb; ++b)
       for (std::size_t k = 0; k < exponents[b].size(); ++k) {
         const FoldedSum& f = folds[b].f[k];
         int& e = exponents[b][k];
-        if (pass == 0 && f.finite() && !f.within(FoldBound(e, terms(b)))) redo = true;
+        if (f.finite() && !f.within(FoldBound(e, terms(b)))) redo = true;
         e = std::max(FoldBound::exponent_for(f.max_abs(), kFoldMargin), e - 1);
       }
     if (!redo) break;

@@ -10,6 +10,8 @@
 
 #include <array>
 #include <cstddef>
+#include <tuple>
+#include <vector>
 
 #include "model/folded_sum.hpp"
 #include "model/model.hpp"
@@ -67,6 +69,14 @@ inline EnergySums node_energy_terms(const NodalState& s, const StepTimes& st, in
     t[0] = 0.5 * s.mass[i] * vn.squaredNorm();
   }
   return t;
+}
+
+// The first step's bounds of `bodies` bodies: the smallest (the sums are
+// redone at once with bounds from their terms).
+inline std::vector<EnergyExponents> lowest_fold_exponents(std::size_t bodies) {
+  EnergyExponents lowest;
+  lowest.fill(FoldBound::kMinExponent);
+  return std::vector<EnergyExponents>(bodies, lowest);
 }
 
 // A body's sums of its nodes' terms, folded (model/folded_sum.hpp): the

@@ -114,6 +114,8 @@ TEST(FoldedSum, SaysWhenATermExceedsItsBound) {
   EXPECT_EQ(FoldBound::exponent_for(1025.0, 4), 15);
   EXPECT_EQ(FoldBound::exponent_for(0.0, 4), FoldBound::kMinExponent);
   EXPECT_EQ(FoldBound::exponent_for(1e300, 4), FoldBound::kMaxExponent);
+  EXPECT_EQ(FoldBound::exponent_for(std::numeric_limits<double>::infinity(), 4),
+            FoldBound::kMaxExponent);
   EXPECT_TRUE(FoldedSum{}.within(FoldBound{}));
 }
 
