@@ -144,6 +144,14 @@ if(IMPACT_MPI)
             --resume --set output.checkpoint_interval=1.5e-5)
   set_tests_properties(ranks_resume_bar_2 ranks_resume_block_on_block_3 PROPERTIES LABELS mpi
                        PROCESSORS 2)
+  # SIGTERM to every rank (as mpirun forwards a user's): all stop at one
+  # step with its row, frame pieces and summary.json.
+  add_test(NAME ranks_interrupt_taylor_bar_3
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py
+            $<TARGET_FILE:impact> ${MPIEXEC_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR}/demos/taylor_bar/taylor_3d.yaml 3 --interrupt
+            --set bodies.0.mesh.cells.radial=4 --set bodies.0.mesh.cells.axial=30)
+  set_tests_properties(ranks_interrupt_taylor_bar_3 PROPERTIES LABELS mpi PROCESSORS 2)
   # What the first version does not divide: refused, exit 2, nothing written.
   add_test(NAME ranks_refuses_erosion
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks/compare_ranks.py

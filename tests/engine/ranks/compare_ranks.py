@@ -15,8 +15,15 @@ under mpiexec from the last checkpoints it left (checkpoint_RRRR.bin), and
 that folder too must match; so must a resume on another number of ranks
 be refused.
 
+With --interrupt: every rank of the run under mpiexec gets SIGTERM once it
+has written three history rows (as mpirun forwards a user's signal); all
+must stop at one step: summary.json `interrupted` at the last row's step,
+the last frame's pieces and .pvtu written and listed, no .tmp left, and the
+rows before the last the one-process run's (run to just past them).
+
 Usage: compare_ranks.py IMPACT MPIEXEC SCENE RANKS [--threads-per-rank T]
-                        [--set KEY=VALUE ...] [--refused TEXT]"""
+                        [--set KEY=VALUE ...] [--refused TEXT] [--resume]
+                        [--interrupt]"""
 import argparse
 import filecmp
 import json
@@ -127,6 +134,80 @@ def compare(ref, other, label):
     return problems, frames
 
 
+def interrupted_run(a, sets, env, tmp):
+    """--interrupt: the checks of the module's docstring; a list of problems."""
+    import signal
+    import time
+    out = tmp / "ranks"
+    cmd = [a.mpiexec, "-n", str(a.ranks), "--oversubscribe", a.impact, "run", a.scene,
+           "--threads", str(a.threads_per_rank), "--quiet", "--out", str(out)] + sets
+    mpi = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                           text=True)
+    history = out / "history.csv"
+    deadline = time.time() + 120
+    while time.time() < deadline and mpi.poll() is None:
+        if history.exists() and len(history.read_text().splitlines()) >= 4:
+            break
+        time.sleep(0.01)
+    ranks = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            argv = pathlib.Path(f"/proc/{pid}/cmdline").read_text().split("\0")
+        except OSError:
+            continue
+        if argv[0] == a.impact and str(out) in argv:
+            ranks.append(int(pid))
+    if mpi.poll() is not None or len(ranks) != a.ranks:
+        mpi.kill()
+        return [f"could not interrupt: run ended ({mpi.returncode}) or {len(ranks)} ranks found"]
+    for pid in ranks:
+        os.kill(pid, signal.SIGTERM)
+    try:
+        _, err = mpi.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        mpi.kill()
+        return ["the ranks did not stop within 120 s of SIGTERM"]
+    problems = []
+    summary = json.loads((out / "summary.json").read_text())
+    rows = history.read_text().splitlines()
+    last = rows[-1].split(",")
+    if summary["status"] != "interrupted":
+        problems.append(f"summary.json status {summary['status']}: {err}")
+    if str(summary["steps"]) != last[1]:
+        problems.append(f"summary.json at step {summary['steps']}, the last row at {last[1]}")
+    for pvd in out.glob("*.pvd"):
+        entries = [(d.get("timestep"), d.get("file"))
+                   for d in ET.parse(pvd).getroot().iter("DataSet")]
+        for _, f in entries:
+            pvtu = out / f
+            if not pvtu.exists():
+                problems.append(f"{pvd.name} lists {f}, not written")
+                continue
+            for piece in ET.parse(pvtu).getroot().iter("Piece"):
+                if not (pvtu.parent / piece.get("Source")).exists():
+                    problems.append(f"{f} names {piece.get('Source')}, not written")
+        # The history's %.9g of the frame's time.
+        if entries and "%.9g" % float(entries[-1][0]) != last[0]:
+            problems.append(f"{pvd.name}'s last frame at t = {entries[-1][0]}, the stop at "
+                            f"{last[0]}")
+    left = [str(p) for p in out.rglob("*.tmp")]
+    if left:
+        problems.append(f"left behind: {left}")
+    # The rows before the stop's: the one-process run's, up to just past them.
+    ref = tmp / "t1"
+    end = float(rows[-2].split(",")[0]) + 10 * float(rows[-2].split(",")[2])
+    run([a.impact, "run", a.scene, "--threads", "1", "--quiet", "--out", str(ref)] + sets +
+        ["--set", f"end_time={end!r}"])
+    ref_rows = (ref / "history.csv").read_text().splitlines()
+    if ref_rows[:len(rows) - 1] != rows[:-1]:
+        problems.append("the rows before the stop differ from the one-process run's")
+    if not problems:
+        print(f"{a.scene}: {a.ranks} ranks interrupted by SIGTERM: all stopped at step "
+              f"{summary['steps']} (t = {last[0]}), its row, frame pieces and summary written; "
+              f"the {len(rows) - 2} rows before it identical to one process")
+    return problems
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("impact")
@@ -137,6 +218,7 @@ def main():
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--refused")
     ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--interrupt", action="store_true")
     a = ap.parse_args()
     sets = [x for kv in a.set for x in ("--set", kv)]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -152,6 +234,12 @@ def main():
                          f"{done.returncode}, {'outputs' if out.exists() else 'no outputs'}:\n"
                          f"{done.stderr}")
             print(f"{a.scene}: refused on {a.ranks} ranks, exit 2: {done.stderr.splitlines()[0]}")
+            return
+        if a.interrupt:
+            problems = interrupted_run(a, sets, env, tmp)
+            if problems:
+                print("\n".join(problems))
+                sys.exit(1)
             return
         outs = {}
         for t in (1, 2):
