@@ -269,6 +269,17 @@ void OutputWriter::write_last(const StepView& sim) {
   wrote_row_ = wrote_frame_ = true;
 }
 
+namespace {
+
+// A body probe's centre of mass and mean velocity v^n from its first pass.
+void mass_centre(const std::array<ExactSum, ProbeNodeSums::kSlots>& s, Vec3& com, Vec3& vel) {
+  const double mt = s[0].value();
+  com = Vec3(s[1].value(), s[2].value(), s[3].value()) / mt;
+  vel = Vec3(s[4].value(), s[5].value(), s[6].value()) / mt;
+}
+
+}  // namespace
+
 void sum_probe_nodes(const StepView& v, const std::vector<char>* owned, const ProbeNodeSums* first,
                      ProbeNodeSums& out) {
   using Q = Probe::Quantity;
@@ -337,10 +348,8 @@ void sum_probe_nodes(const StepView& v, const std::vector<char>* owned, const Pr
     if (p.quantity != Q::angular_velocity || body.ball_radius > 0) continue;
     // About the centre of mass: I = sum m (|r|^2 1 - r r^T), L = sum m r x
     // (v^n - V), r = x - c.
-    const auto& f = first->sums[pi];
-    const double mt = f[0].value();
-    const Vec3 com = Vec3(f[1].value(), f[2].value(), f[3].value()) / mt;
-    const Vec3 vel = Vec3(f[4].value(), f[5].value(), f[6].value()) / mt;
+    Vec3 com, vel;
+    mass_centre(first->sums[pi], com, vel);
     for (int i = i0; i < i1; ++i) {
       if (!mine(i)) continue;
       const Vec3 r = st.x[i] - com;
@@ -407,9 +416,8 @@ void OutputWriter::history_row(const StepView& sim) {
       put(static_cast<double>(body.eroded));
       put(e.body_eroded[b]);
     } else {
-      const double mt = s[0].value();
-      const Vec3 com = Vec3(s[1].value(), s[2].value(), s[3].value()) / mt;
-      const Vec3 vel = Vec3(s[4].value(), s[5].value(), s[6].value()) / mt;
+      Vec3 com, vel;
+      mass_centre(s, com, vel);
       Vec3 out = p.quantity == Q::velocity ? vel : com;
       if (p.quantity == Q::angular_velocity && body.ball_radius > 0) {
         // A ball's node is its centre: its spin is its rigid body's, at t^n

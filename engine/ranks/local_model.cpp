@@ -257,10 +257,6 @@ LocalModel make_local_model(const Model& whole, const Partition& p, int rank) {
   m.motions = whole.motions;
   for (PrescribedMotion& pm : m.motions) pm.nodes = to_local(pm.nodes, local_of);
 
-  if (rank == 0) {
-    lm.node_owner = owner;
-    lm.element_rank = p.element_rank;
-  }
   // The probes (write_outputs.cpp sum_probe_nodes): a reaction probe's
   // group in local ids (the rank sums those it owns).
   m.probes = whole.probes;

@@ -45,8 +45,6 @@ struct LocalModel {
   // The corner slots exchanged each step with each neighbour rank (local
   // ids): its own elements' sent, the appended ones received into.
   std::vector<SlotLink> neighbours;
-  std::vector<int> node_owner;    // rank 0 only: per global node, its owner
-  std::vector<int> element_rank;  // rank 0 only: the partition's (ranks/partition.hpp)
   double initial_energy = 0;  // E_0 of the whole model, in the one-process order
 };
 

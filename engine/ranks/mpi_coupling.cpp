@@ -222,6 +222,10 @@ void MpiCoupling::gather_outputs(const StepView& local, const std::vector<Contac
   // Its owned nodes' contacts against surfaces (pair, global node, normal
   // force, tangential force), to rank 0.
   send_.clear();
+  auto record = [&](int pair, int node, double fn, const Vec3& ft) {
+    send_.insert(send_.end(), {static_cast<double>(pair), static_cast<double>(lm_.global_node[node]),
+                               fn, ft.x(), ft.y(), ft.z()});
+  };
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const ContactPoint& cp = contacts[k];
     // A pair against a surface has its contacts divided between the ranks;
@@ -232,17 +236,12 @@ void MpiCoupling::gather_outputs(const StepView& local, const std::vector<Contac
     const Vec3 F = impulses[k] / dt_n;
     const double fn = F.dot(cp.normal);
     const Vec3 ft = F - fn * cp.normal;
-    send_.insert(send_.end(),
-                 {static_cast<double>(cp.pair), static_cast<double>(lm_.global_node[cp.node]), fn,
-                  ft.x(), ft.y(), ft.z()});
+    record(cp.pair, cp.node, fn, ft);
   }
   // Penalty springs against surfaces likewise (a pair is one method or
   // the other).
-  for (const PenaltyRecord& r : penalty) {
-    if (!lm_.owned[r.node]) continue;
-    send_.insert(send_.end(), {static_cast<double>(r.pair), static_cast<double>(lm_.global_node[r.node]),
-                               r.fn, r.ft.x(), r.ft.y(), r.ft.z()});
-  }
+  for (const PenaltyRecord& r : penalty)
+    if (lm_.owned[r.node]) record(r.pair, r.node, r.fn, r.ft);
   int count = static_cast<int>(send_.size());
   std::vector<int> counts(lm_.rank == 0 ? lm_.ranks : 0), displs(counts.size());
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);

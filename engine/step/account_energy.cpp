@@ -89,7 +89,7 @@ void sum_node_energies(const Model& m, const StepTimes& st, const EnergyParts& p
                        std::vector<EnergyExponents>& exponents, std::vector<EnergySums>& sums) {
   const std::size_t nb = m.bodies.size();
   if (exponents.size() != nb) exponents = lowest_fold_exponents(nb);
-  sums.assign(nb, EnergySums{});
+  sums.resize(nb);  // each set below
   auto terms = [&](std::size_t b) {
     return parts.body_nodes ? (*parts.body_nodes)[b] : m.bodies[b].node_count;
   };

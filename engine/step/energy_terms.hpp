@@ -22,10 +22,6 @@ namespace impact {
 // kinetic, internal, hourglass, external, contact work, friction, surface work
 using EnergySums = std::array<double, 7>;
 
-inline void add_energy_terms(EnergySums& acc, const EnergySums& t) {
-  for (std::size_t k = 0; k < acc.size(); ++k) acc[k] += t[k];
-}
-
 // Work of the internal, hourglass and external forces by the trapezoidal
 // rule on the last position increment (Belytschko, Liu & Moran 2000,
 // Sec. 6.2.3), contact work relative to the surface, kinetic energy in the
